@@ -1,0 +1,44 @@
+# Push-belt CVT (paper Section VI). Fitted models of the paper (eq. 28, Table 1)
+# are taken as printed; the geometry and actuation numbers are not in the paper
+# and follow reference/parameters.md §6.
+cvt:
+  wedge_angle: {value: 0.19198622, unit: rad, source: "11 deg, standard push belt (parameters.md §6.1)"}
+  min_radius: {value: 0.03623, unit: m, source: "paper Table 3: R_p(0) = 36.23 mm at LOW"}
+  low_ratio: {value: 0.4352, unit: '-', source: "paper Table 3 and eq. (39): r_g(0) = 0.4352 (= LOW)"}
+  centre_distance: {value: 0.155, unit: m, source: "assumed, typical 0.15-0.17 m (parameters.md §6.1)"}
+  primary_piston_area: {value: 6.0e-3, unit: m^2, source: "assumed, sized so that the Table 3 start pressures hold LOW (F_p/F_s < kappa(0.4352)) and 6 MPa reaches the top ratio"}
+  secondary_piston_area: {value: 8.5e-3, unit: m^2, source: "assumed, 25-45 kN at 3-5 MPa (parameters.md §6.2)"}
+  primary_centrifugal: {value: 1.4e-2, unit: N s^2, source: "derived: rho pi R_cyl^4 / 4 (parameters.md §6.2)"}
+  secondary_centrifugal: {value: 5.0e-3, unit: N s^2, source: "assumed (parameters.md §6.2)"}
+  spring_preload: {value: 800.0, unit: N, source: "assumed (parameters.md §6.2)"}
+  spring_rate: {value: 2.5e4, unit: N/m, source: "assumed (parameters.md §6.2)"}
+  primary_dead_volume: {value: 1.0e-4, unit: m^3, source: "assumed (parameters.md §6.2)"}
+  secondary_dead_volume: {value: 8.0e-5, unit: m^3, source: "assumed (parameters.md §6.2)"}
+  primary_inertia: {value: 0.02, unit: kg m^2, source: "assumed (parameters.md §6.2)"}
+  secondary_inertia: {value: 0.03, unit: kg m^2, source: "assumed (parameters.md §6.2)"}
+  traction_b: {value: 1.6359, unit: '-', source: "paper eq. (28) fit"}
+  traction_c: {value: 0.14978, unit: '-', source: "paper eq. (28) fit"}
+  traction_d: {value: 0.7195, unit: '-', source: "paper eq. (28) fit"}
+  traction_e: {value: 1.0308, unit: '-', source: "paper eq. (28) fit"}
+  kappa_a1: {value: 1.325, unit: '-', source: "paper Table 1"}
+  kappa_a2: {value: -5.953e-7, unit: 1/Pa, source: "paper Table 1"}
+  kappa_a3: {value: 8.05e-14, unit: 1/Pa^2, source: "paper Table 1"}
+  kappa_b1: {value: 7.171, unit: '-', source: "paper Table 1"}
+  kappa_b2: {value: 2.563e-6, unit: 1/Pa, source: "paper Table 1"}
+  kappa_b3: {value: -2.495e-13, unit: 1/Pa^2, source: "paper Table 1"}
+  kappa_c1: {value: -0.934, unit: '-', source: "paper Table 1"}
+  kappa_c2: {value: 2.02e-8, unit: 1/Pa, source: "paper Table 1"}
+  kappa_d1: {value: -0.1608, unit: '-', source: "paper Table 1"}
+  kappa_d2: {value: 2.089e-7, unit: 1/Pa, source: "paper Table 1"}
+  kappa_d3: {value: -2.41e-13, unit: 1/Pa^2, source: "paper Table 1"}
+  kappa_e1: {value: 1.0064, unit: '-', source: "paper Table 1"}
+  kappa_e2: {value: -2.0e-8, unit: 1/Pa, source: "paper Table 1"}
+  kappa_pressure_max: {value: 1.0e6, unit: Pa, source: "derived: the fit turns over past ~1-1.5 MPa, so it was made below (parameters.md §0)"}
+  kappa_min: {value: 0.4, unit: '-', source: "assumed clamp (parameters.md §0)"}
+  kappa_max: {value: 2.0, unit: '-', source: "assumed clamp (parameters.md §0)"}
+  cmm_delta0: {value: 1.0e-3, unit: rad, source: "assumed, Sattler-type groove-angle variation (parameters.md §6.3)"}
+  cmm_delta1: {value: 1.0e-7, unit: rad/N, source: "assumed (parameters.md §6.3); calibrate a full upshift to 1-3 s"}
+  cmm_f1: {value: 1.0, unit: '-', source: "assumed (parameters.md §6.3)"}
+  cmm_f2: {value: 0.5, unit: '-', source: "assumed (parameters.md §6.3)"}
+  ratio_stop_band: {value: 1.0e-3, unit: '-', source: "assumed: the sheaves reach their stops over 0.1 % of ratio"}
+  slip_reference_speed: {value: 0.1, unit: m/s, source: "assumed: slip denominator floor at standstill (see cvt.py note)"}
