@@ -23,6 +23,7 @@ import math
 import os
 from pathlib import Path
 import re
+import sys
 
 import yaml
 
@@ -75,9 +76,17 @@ _GROUPS = {}
 
 
 def _tuple_class(cls):
+    """The namedtuple type of a group, defined once in the group's own module.
+
+    It lives in that module under ``<Class>Tuple`` so that pickle (and so
+    numba's on-disk cache of compiled functions) can find it by name.
+    """
     if cls not in _TUPLES:
-        _TUPLES[cls] = namedtuple(cls.__name__ + 'Tuple',
-                                  [f.name for f in dataclasses.fields(cls)])
+        name = cls.__name__ + 'Tuple'
+        tup = namedtuple(name, [f.name for f in dataclasses.fields(cls)])
+        tup.__module__ = cls.__module__
+        setattr(sys.modules[cls.__module__], name, tup)
+        _TUPLES[cls] = tup
     return _TUPLES[cls]
 
 
@@ -88,6 +97,7 @@ def register_group(cls):
     if cls.SECTION in _GROUPS and _GROUPS[cls.SECTION] is not cls:
         raise TypeError(f'parameter section {cls.SECTION!r} registered twice')
     _GROUPS[cls.SECTION] = cls
+    _tuple_class(cls)
     return cls
 
 
@@ -104,7 +114,6 @@ def default_config_dir():
     here = Path(__file__).resolve().parent.parent.parent / 'config'
     if here.is_dir():
         return here
-    import sys
     for prefix in (sys.prefix, *os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)):
         cand = Path(prefix) / 'share' / 'icepowertrain_ros' / 'config'
         if prefix and cand.is_dir():

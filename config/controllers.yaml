@@ -1,0 +1,54 @@
+# Controller parameters of icepowertrain_ros, in ROS 2 parameter-file form.
+# Read by icepowertrain_ros.control.params.load_controller_params(), which strips
+# the "<node>: ros__parameters:" wrapper and rejects a missing or unknown key, a
+# wrong type (write floats with a decimal point: 5.0, not 5) or an out-of-range
+# value. Every key ends in its unit (_s, _v, _m, _pa, _rad; none for ratios and
+# switches) and carries its source: paper section/equation, reference/parameters.md
+# section, or "assumed, because ...".
+# Paper: "An Aggregated Dynamic Model of an Electronically Actuated ICE Powertrain".
+
+cvt_controller:
+  ros__parameters:
+    control_period_s: 0.1                     # paper XI: "All the inputs are updated at intervals of 0.1 seconds"
+    start_gap_after_forward_lock_s: 2.5       # assumed, because paper XII-A only says the CVT controller acts "after a time gap post forward clutch engagement", "like the torque converter": the TCC's t_pad of 2.5 s is used
+    shift_ratios: [0.4352, 0.67, 0.93, 1.215, 1.6639]  # paper eq. (39): the five discrete desired geometric ratios (1st..5th)
+    non_drive_ratio: 0.4352                   # paper X, eq. (38): desired ratio when the gear mode is not Drive (= initial r_g, Table 3)
+    arrival_band_lower: 0.99                  # paper X: target reached when r_g in [0.99 r_d, 1.01 r_d]
+    arrival_band_upper: 1.01                  # paper X: target reached when r_g in [0.99 r_d, 1.01 r_d]
+    rearm_band_lower: 0.98                    # assumed, because a shift rate above ~0.2 ratio/s jumps across the 2 % band in one 0.1 s tick and the printed bang-bang rule then reverses every tick: a new shift starts only when r_g leaves [0.98, 1.02] r_d (or r_d changes); 0.98 keeps 0.98 x 0.67 = 0.657 above the TCC's 0.65; set both to the arrival band for the printed rule
+    rearm_band_upper: 1.02                    # assumed, because of the same limit cycle (see rearm_band_lower)
+    throttle_change_deadband_rad: 0.00001     # assumed, because a measured throttle angle never repeats exactly: a change below 1e-5 rad (0.0006 deg) is read as delta alpha = 0 in eq. (38)
+    dcv_on_voltage_v: 10.0                    # paper X: "the direction control valves are provided with 10V and 0V for ON and OFF states only"
+    dcv_off_voltage_v: 0.0                    # paper X: 0 V OFF
+    radius_min_m: 0.03623                     # parameters.md 6.1: R_min = 36.23 mm (paper Table 3 R_p(0) at the LOW ratio)
+    radius_max_m: 0.08325                     # parameters.md 6.1: R_max = 83.25 mm (= 36.23 mm / 0.4352)
+    primary_radius_lower_bound_m: 0.03723     # assumed, because paper X only says the bounds lie "above the minimum radius": R_min + 1 mm (parameters.md 6.1)
+    primary_radius_upper_bound_m: 0.08225     # assumed, because paper X only says the bounds lie "below the maximum radius": R_max - 1 mm (parameters.md 6.1)
+    secondary_radius_lower_bound_m: 0.03723   # assumed, because paper X only says "above the minimum radius": R_min + 1 mm (parameters.md 6.1)
+    secondary_radius_upper_bound_m: 0.08225   # assumed, because paper X only says "below the maximum radius": R_max - 1 mm (parameters.md 6.1)
+    primary_pressure_lower_bound_pa: 500000.0     # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
+    primary_pressure_upper_bound_pa: 5000000.0    # assumed, because the paper gives no value: 5 MPa, at most the relief setting (parameters.md 6.1, 7.3)
+    secondary_pressure_lower_bound_pa: 500000.0   # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
+    secondary_pressure_upper_bound_pa: 5000000.0  # assumed, because the paper gives no value: 5 MPa, at most the relief setting (parameters.md 6.1, 7.3)
+    low_ratio_end_stop_exemption: true        # assumed, because 0.4352 is the variator end stop (R_p = R_min, R_s = R_max) which lies outside the 1 mm safety bounds: while r_d = 0.4352 the primary lower and secondary upper radius bounds are not applied, else eqs. (40b)/(42a) would hold the CVT off its own LOW target
+
+tcc_controller:
+  ros__parameters:
+    control_period_s: 0.1                     # paper XI: inputs updated every 0.1 s
+    pad_after_forward_lock_s: 2.5             # paper XII-A: "Until 2.5 seconds after the forward clutch is engaged, no input is given to the TCC inflow solenoid" (t_pad)
+    on_hold_s: 5.0                            # paper XII-A: t_on|tcc = 5 s, inflow kept ON after the TCC locks
+    off_hold_s: 1.5                           # paper XII-A: t_off|tcc = 1.5 s, outflow kept ON after the TCC unlocks
+    lock_ratio_threshold: 0.65                # paper XII-A, E_tccin/E_tccout: r_g > 0.65 to lock, r_g < 0.65 unlocks
+    throttle_threshold_v: 3.5                 # paper XII-A, E_tccin/E_tccout: u_eng > 3.5 V to lock, u_eng < 3.5 V unlocks
+    solenoid_on_voltage_v: 5.0                # paper XI and XII-A: 5 V DC when a solenoid valve is ON
+    solenoid_off_voltage_v: 0.0               # paper XI: 0 V DC when OFF
+    allow_relock_after_unlock: false          # assumed, because "t_pad is reset to 0 when the TCC locks" is read as disarming the pad (no relock before the next forward-clutch engagement); true = literal t_pad = 0, relock without pad
+
+clutch_sequencer:
+  ros__parameters:
+    control_period_s: 0.1                     # paper XI: inputs updated every 0.1 s
+    startup_gap_s: 5.0                        # paper XI: "a time-gap of 5 seconds is used" before the gear mode leaves Neutral
+    min_release_time_s: 1.0                   # assumed, because the paper keeps the outflow ON "until the gear mode shifts ... to Neutral" (XII-C) without a duration: ON until the clutch is OPEN and for at least 1 s (its reverse clutch needs ~0.8 s, 18 s -> 18.8 s)
+    neutral_dwell_s: 0.5                      # assumed, because the paper has no Drive<->Reverse example: time in Neutral between releasing one clutch and applying the other
+    solenoid_on_voltage_v: 5.0                # paper XI: 5 V DC when a solenoid valve is ON
+    solenoid_off_voltage_v: 0.0               # paper XI: 0 V DC when OFF

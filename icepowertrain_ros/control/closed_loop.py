@@ -1,0 +1,160 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""One object that turns (tick k, plant observation) into the plant's full input of the tick.
+
+Order inside a tick (all from the observation at the tick start t_k = k * dt):
+
+1. driver input: sampled from the scenario at t_k, or passed in by the caller;
+2. clutch sequencer: forward/reverse clutch solenoids and the effective gear mode;
+3. TCC strategy (uses the driver's throttle voltage and brake force);
+4. CVT controller (uses the effective gear mode).
+
+The plant holds the whole command over [t_k, t_k + dt) (zero-order hold).
+"""
+import dataclasses
+
+import numpy as np
+
+from icepowertrain_ros.control.clutch_sequencer import ClutchSequencer, SequencerPhase
+from icepowertrain_ros.control.cvt_rules import CvtController
+from icepowertrain_ros.control.observation import (
+    ClutchVoltages, DcvVoltages, DriverInput, GearMode, PlantObservation, TccVoltages)
+from icepowertrain_ros.control.params import load_controller_params
+from icepowertrain_ros.control.scenario import load_scenario, Scenario, ScenarioPlayer
+from icepowertrain_ros.control.tcc import TccController
+
+__all__ = ['INPUT_VECTOR_NAMES', 'TickCommand', 'ControllerSet']
+
+INPUT_VECTOR_NAMES = (
+    'throttle_voltage_v',
+    'tcc_inflow_voltage_v', 'tcc_outflow_voltage_v',
+    'forward_inflow_voltage_v', 'forward_outflow_voltage_v',
+    'reverse_inflow_voltage_v', 'reverse_outflow_voltage_v',
+    'primary_left_voltage_v', 'primary_right_voltage_v',
+    'secondary_left_voltage_v', 'secondary_right_voltage_v',
+)
+"""Order of :meth:`TickCommand.as_input_vector` (= ActuatorVoltages.msg field names)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class TickCommand:
+    """Everything the plant needs for one control tick, plus what the controllers decided."""
+
+    tick: int
+    time_s: float
+    driver: DriverInput
+    clutch: ClutchVoltages
+    tcc: TccVoltages
+    dcv: DcvVoltages
+    effective_gear: GearMode
+    sequencer_phase: SequencerPhase
+    desired_ratio: float
+
+    @property
+    def brake_force_n(self):
+        """Brake pedal force of the tick [N] (kept out of the voltage vector)."""
+        return self.driver.brake_force_n
+
+    @property
+    def gear_request(self):
+        """The driver's gear request of the tick (kept out of the voltage vector)."""
+        return self.driver.gear_request
+
+    def as_input_vector(self):
+        """Return the 11 actuator voltages [V] in the order of :data:`INPUT_VECTOR_NAMES`.
+
+        Brake force and gear request are not in it: use :attr:`brake_force_n` and
+        :attr:`gear_request`.
+        """
+        d, c, t, v = self.driver, self.clutch, self.tcc, self.dcv
+        return np.array([
+            d.throttle_voltage_v,
+            t.inflow_v, t.outflow_v,
+            c.forward_inflow_v, c.forward_outflow_v,
+            c.reverse_inflow_v, c.reverse_outflow_v,
+            v.primary_left_v, v.primary_right_v,
+            v.secondary_left_v, v.secondary_right_v,
+        ], dtype=float)
+
+    def as_actuator_fields(self):
+        """Return a dict with the ActuatorVoltages.msg fields (less header and clamped_mask)."""
+        out = {'tick': self.tick}
+        out.update(zip(INPUT_VECTOR_NAMES, (float(x) for x in self.as_input_vector())))
+        out['brake_force_n'] = self.brake_force_n
+        out['gear_request'] = int(self.gear_request)
+        return out
+
+
+class ControllerSet:
+    """The clutch sequencer, TCC and CVT controllers and (optionally) a scenario player.
+
+    Parameters
+    ----------
+    params : ControllerParams
+        From :func:`icepowertrain_ros.control.params.load_controller_params`.
+    scenario : Scenario or None
+        Driver schedule; without one, :meth:`step` needs an explicit ``driver``.
+        Its ``cvt_controller_enabled`` flag switches the DCV outputs off for the
+        whole run (stop-and-go case study).
+
+    """
+
+    def __init__(self, params, scenario=None):
+        if scenario is not None and not isinstance(scenario, Scenario):
+            raise TypeError('scenario must be a Scenario (see load_scenario) or None')
+        self.params = params
+        self.dt_s = params.control_period_s
+        self.scenario = scenario
+        self.player = ScenarioPlayer(scenario, self.dt_s) if scenario is not None else None
+        self.sequencer = ClutchSequencer(params.sequencer)
+        self.tcc = TccController(params.tcc)
+        self.cvt = CvtController(params.cvt, enabled=(
+            scenario.cvt_controller_enabled if scenario is not None else True))
+        self._last_tick = None
+
+    @classmethod
+    def from_config(cls, scenario='traffic', controllers_path=None):
+        """Build from ``config/controllers.yaml`` and a scenario name or path (or None)."""
+        params = load_controller_params(controllers_path)
+        sc = load_scenario(scenario) if isinstance(scenario, str) else scenario
+        return cls(params, sc)
+
+    def reset(self):
+        """Reset every controller; the next step may start again at any tick."""
+        self.sequencer.reset()
+        self.tcc.reset()
+        self.cvt.reset()
+        if self.player is not None:
+            self.player.reset()
+        self._last_tick = None
+
+    def tick_time(self, k):
+        """Start time of tick ``k`` [s]."""
+        return round(k * self.dt_s, 9)
+
+    def step(self, k, obs, driver=None):
+        """Return the :class:`TickCommand` of tick ``k`` from the observation at its start.
+
+        ``obs`` is a PlantObservation or any mapping with its field names.
+        ``driver`` overrides the scenario's DriverInput for this tick.
+        Ticks must increase from call to call (call :meth:`reset` to restart).
+        """
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 0:
+            raise ValueError(f'tick must be an integer >= 0, got {k!r}')
+        k = int(k)
+        if self._last_tick is not None and k <= self._last_tick:
+            raise ValueError(f'tick {k} does not follow tick {self._last_tick}; '
+                             'call reset() to start again')
+        if not isinstance(obs, PlantObservation):
+            obs = PlantObservation.from_mapping(obs)
+        t = self.tick_time(k)
+        if driver is None:
+            if self.player is None:
+                raise ValueError('no scenario: pass a DriverInput as driver')
+            driver = self.player.sample(t)
+        seq = self.sequencer.step(t, driver.gear_request, obs)
+        tcc = self.tcc.step(t, obs, driver, seq.effective_gear)
+        dcv = self.cvt.step(t, obs, seq.effective_gear)
+        self._last_tick = k
+        return TickCommand(k, t, driver, seq.voltages, tcc, dcv, seq.effective_gear, seq.phase,
+                           self.cvt.desired_ratio)

@@ -1,0 +1,150 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Forward/reverse clutch solenoid sequencer and the effective gear mode.
+
+Each clutch of the double-pinion planetary set has an inflow (apply) and an
+outflow (release) on/off solenoid valve, 5 V ON / 0 V OFF (paper Section XI).
+
+Phases and outputs (one per tick)::
+
+    phase              FC in  FC out  RC in  RC out  effective gear mode
+    NEUTRAL             off    off     off    off    NEUTRAL
+    APPLY_FORWARD       ON     off     off    off    DRIVE
+    RELEASE_FORWARD     off    ON      off    off    DRIVE   (until the FC is OPEN)
+    APPLY_REVERSE       off    off     ON     off    REVERSE
+    RELEASE_REVERSE     off    off     off    ON     REVERSE (until the RC is OPEN)
+
+Readings and decisions (see also ``control/README.md``)
+-------------------------------------------------------
+* Start-up gap (paper XI): no gear change before ``startup_gap_s`` = 5 s after
+  the start; the gear request is a level, so a request made earlier (e.g. D at
+  2 s) takes effect at 5.0 s if it is still standing then.
+* Engaging: inflow ON, outflow OFF for as long as the gear is held (paper XII-A,
+  XII-C: the reverse inflow follows the forward one's strategy). The effective
+  gear mode is the requested one from the first tick of the apply phase (the
+  paper changes "the gear mode from Neutral to the desired gear mode" at 5 s).
+* Releasing: inflow OFF, outflow ON. Paper XII-C: "The input to the outflow
+  solenoid is kept non-zero until the gear mode shifts from Reverse to
+  Neutral", and "after the reverse clutch disengages, the gear mode reverts to
+  Neutral". So the effective mode stays Drive/Reverse during the release and
+  becomes Neutral, with the outflow going OFF, at the first tick at which the
+  clutch reports OPEN and the outflow has been ON for at least
+  ``min_release_time_s`` (assumed 1.0 s: longer than the ~0.8 s the paper's
+  reverse clutch needs to disengage, 18 s -> 18.8 s, so the chamber is drained).
+* A release always completes (a new request during it is served afterwards).
+* Drive <-> Reverse goes through Neutral: release the engaged clutch as above,
+  then wait ``neutral_dwell_s`` (assumed 0.5 s) and apply the other one. As an
+  interlock a clutch is only applied while the other clutch reports OPEN, so
+  both are never applied together.
+"""
+import dataclasses
+import enum
+import math
+
+from icepowertrain_ros.control.observation import ClutchState, ClutchVoltages, GearMode
+
+__all__ = ['SequencerPhase', 'SequencerOutput', 'ClutchSequencer']
+
+_EPS_T = 1e-9
+
+
+class SequencerPhase(enum.IntEnum):
+    """Phase of the clutch sequencer."""
+
+    NEUTRAL = 0
+    APPLY_FORWARD = 1
+    RELEASE_FORWARD = 2
+    APPLY_REVERSE = 3
+    RELEASE_REVERSE = 4
+
+
+_EFFECTIVE = {
+    SequencerPhase.NEUTRAL: GearMode.NEUTRAL,
+    SequencerPhase.APPLY_FORWARD: GearMode.DRIVE,
+    SequencerPhase.RELEASE_FORWARD: GearMode.DRIVE,
+    SequencerPhase.APPLY_REVERSE: GearMode.REVERSE,
+    SequencerPhase.RELEASE_REVERSE: GearMode.REVERSE,
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class SequencerOutput:
+    """Clutch solenoid voltages of one tick plus the effective gear mode and phase."""
+
+    voltages: ClutchVoltages
+    effective_gear: GearMode
+    phase: SequencerPhase
+
+
+class ClutchSequencer:
+    """Turns the driver's gear request into clutch solenoid voltages, tick by tick."""
+
+    def __init__(self, params):
+        self.params = params
+        self.reset()
+
+    def reset(self):
+        """Back to Neutral with both clutches released and no history."""
+        self._phase = SequencerPhase.NEUTRAL
+        self._phase_since = -math.inf
+        self._neutral_since = -math.inf
+
+    @property
+    def phase(self):
+        """Current :class:`SequencerPhase`."""
+        return self._phase
+
+    @property
+    def effective_gear(self):
+        """Effective gear mode (what the transmission is doing)."""
+        return _EFFECTIVE[self._phase]
+
+    def _enter(self, phase, t_s):
+        self._phase = phase
+        self._phase_since = t_s
+        if phase is SequencerPhase.NEUTRAL:
+            self._neutral_since = t_s
+
+    def step(self, t_s, gear_request, obs):
+        """Return the :class:`SequencerOutput` for the tick starting at ``t_s``.
+
+        ``gear_request``: the driver's requested gear (GearMode or its number);
+        ``obs``: PlantObservation at the tick start (clutch states are used).
+        """
+        p = self.params
+        request = GearMode(int(gear_request))
+        target = request if t_s >= p.startup_gap_s - _EPS_T else GearMode.NEUTRAL
+        fc, rc = obs.forward_clutch_state, obs.reverse_clutch_state
+        P = SequencerPhase
+        for _ in range(4):  # at most release-done -> neutral -> apply in one tick
+            ph = self._phase
+            if ph is P.NEUTRAL:
+                if target is GearMode.NEUTRAL:
+                    break
+                if t_s - self._neutral_since < p.neutral_dwell_s - _EPS_T:
+                    break
+                if target is GearMode.DRIVE and rc is ClutchState.OPEN:
+                    self._enter(P.APPLY_FORWARD, t_s)
+                elif target is GearMode.REVERSE and fc is ClutchState.OPEN:
+                    self._enter(P.APPLY_REVERSE, t_s)
+                break
+            if ph is P.APPLY_FORWARD and target is not GearMode.DRIVE:
+                self._enter(P.RELEASE_FORWARD, t_s)
+                break
+            if ph is P.APPLY_REVERSE and target is not GearMode.REVERSE:
+                self._enter(P.RELEASE_REVERSE, t_s)
+                break
+            released = fc if ph is P.RELEASE_FORWARD else rc
+            if (ph in (P.RELEASE_FORWARD, P.RELEASE_REVERSE) and released is ClutchState.OPEN
+                    and t_s - self._phase_since >= p.min_release_time_s - _EPS_T):
+                self._enter(P.NEUTRAL, t_s)
+                continue
+            break
+        on, off = p.solenoid_on_voltage_v, p.solenoid_off_voltage_v
+        ph = self._phase
+        volts = ClutchVoltages(
+            on if ph is P.APPLY_FORWARD else off,
+            on if ph is P.RELEASE_FORWARD else off,
+            on if ph is P.APPLY_REVERSE else off,
+            on if ph is P.RELEASE_REVERSE else off)
+        return SequencerOutput(volts, _EFFECTIVE[ph], ph)

@@ -1,0 +1,258 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Hydraulic supply: ATF properties, orifice law, pump, relief and reducing valves.
+
+Paper Section VII: the engine drives the pump [24]; a pressure relief valve
+limits the pump-head pressure; a pressure-reducing valve feeds the six clutch
+on/off solenoid valves; the two DCVs take their supply from the pump line.
+Assumptions 1-5 of the paper hold here: tank at atmosphere, constant line
+capacitances, no line pressure drop, constant discharge coefficient, constant
+ATF density and viscosity.
+
+States owned by this module (integrated by the aggregate):
+
+- ``P_pump`` [Pa abs]: pump-head / line pressure (paper Table 3, initial 1e5 Pa).
+- ``P_red`` [Pa abs]: reduced-pressure line feeding the clutch solenoid valves.
+  This state is our addition: the paper names the reducing valve but gives it
+  no state; a line volume after it keeps the clutch supply pressure continuous.
+
+All pressures are absolute [Pa]; flows are [m^3/s]; the tank is at
+``tank_pressure``. Orifice flows use the regularised turbulent law of
+reference/parameters.md section 7.1 with a fixed transition pressure (see
+:func:`orifice_flow`).
+"""
+import dataclasses
+import math
+
+from icepowertrain_ros.model.jit import njit
+from icepowertrain_ros.model.params import ParamGroup, param, register_group
+
+__all__ = [
+    'HydraulicsParams', 'SUPPLY_INITIAL_STATE_DOC', 'supply_initial_state',
+    'smooth_pos', 'orifice_flow', 'orifice_conductance', 'orifice_flow_hyd', 'pump_flow',
+    'pump_torque',
+    'relief_area', 'relief_flow', 'reducer_area', 'reducing_valve_flow',
+    'lube_flow', 'supply_derivatives',
+]
+
+SUPPLY_INITIAL_STATE_DOC = """Initial supply state (system depressurised at key-on):
+P_pump = P_tank = 1e5 Pa (paper Table 3: pressure at the pump head);
+P_red  = P_tank = 1e5 Pa (our addition: reduced line, unpressurised like the
+         pump line at key-on).
+"""
+
+# Numerical regularisations (not physical parameters; documented here).
+# Smoothing of the delivered-flow floor Q_p >= 0 [m^3/s] (6 mL/min): keeps the
+# pump flow C-infinity at zero speed; the resulting residual pressure of a
+# stopped pump against the lube bleed is ~3 kPa.
+PUMP_FLOW_SMOOTHING = 1e-7
+# Speed scale [rad/s] (~10 rpm) of tanh(omega/scale) on the pressure and
+# Coulomb torques, so the pump torque is smooth through omega = 0 and the pump
+# does not motor the engine backwards (consistent with Q_p >= 0).
+PUMP_SPEED_SMOOTHING = 1.0
+
+
+@register_group
+@dataclasses.dataclass(frozen=True)
+class HydraulicsParams(ParamGroup):
+    """ATF, orifice law, pump, relief valve, reducing valve, line volumes."""
+
+    SECTION = 'hydraulics'
+
+    atf_density: float = param(
+        'kg/m^3', lo=600.0, hi=1200.0, doc='rho_hyd: ATF density (paper assumption 5)')
+    atf_viscosity: float = param(
+        'Pa s', lo=1e-4, hi=0.5, doc='mu_hyd: ATF dynamic viscosity (paper assumption 5)')
+    bulk_modulus: float = param(
+        'Pa', lo=1e7, hi=5e9, doc='B_hyd: effective bulk modulus of the ATF (paper eq. 4a, 34)')
+    discharge_coefficient: float = param(
+        '-', lo=0.1, hi=1.0, doc='C_d: orifice discharge coefficient (paper assumption 4)')
+    tank_pressure: float = param(
+        'Pa', lo=5e4, hi=2e5, doc='P_tank: tank (atmospheric) pressure, absolute (assumption 1)')
+    orifice_transition_pressure: float = param(
+        'Pa', lo=1.0, hi=1e6,
+        doc='p_tr: laminar-turbulent transition pressure of the regularised orifice law')
+    pump_displacement: float = param(
+        'm^3/rad', lo=1e-8, hi=1e-4, doc='D_p: pump displacement per radian of engine rotation')
+    pump_slip_coefficient: float = param(
+        '-', lo=0.0, hi=1e-5, doc='C_s: Wilson slip coefficient (Q_slip = C_s D_p dP / mu)')
+    pump_viscous_coefficient: float = param(
+        '-', lo=0.0, hi=1e7, doc='C_v: Wilson viscous torque coefficient (T_v = C_v mu D_p omega)')
+    pump_coulomb_coefficient: float = param(
+        '-', lo=0.0, hi=0.5, doc='C_f: Wilson Coulomb torque coefficient (T_f = C_f D_p dP)')
+    pump_drag_torque: float = param(
+        'N m', lo=0.0, hi=20.0, doc='T_c0: no-load drag torque of the pump')
+    relief_crack_pressure: float = param(
+        'Pa', lo=2e5, hi=5e7, doc='P_crack: relief valve cracking pressure, absolute')
+    relief_area_gain: float = param(
+        'm^2/Pa', lo=1e-14, hi=1e-8, doc='k_rv: relief opening area per Pa above P_crack')
+    reducer_set_pressure: float = param(
+        'Pa', lo=1.5e5, hi=5e7, doc='P_red,set: reducing-valve regulated outlet pressure (abs)')
+    reducer_band: float = param(
+        'Pa', lo=1e2, hi=1e6, doc='dP_band: outlet-pressure band over which the reducer closes')
+    reducer_max_area: float = param(
+        'm^2', lo=1e-8, hi=1e-3, doc='A_red,max: reducing-valve fully open flow area')
+    pump_line_volume: float = param(
+        'm^3', lo=1e-6, hi=1e-2, doc='V_line: pump-to-valve line volume (capacitance B/V)')
+    reduced_line_volume: float = param(
+        'm^3', lo=1e-7, hi=1e-2, doc='V_red: reduced-pressure line volume')
+    lube_bleed_conductance: float = param(
+        'm^3/(s Pa)', lo=0.0, hi=1e-8, doc='K_lube: laminar lube/cooler bleed of the pump line')
+
+
+def supply_initial_state(h):
+    """Return (P_pump, P_red) [Pa] at key-on, see :data:`SUPPLY_INITIAL_STATE_DOC`.
+
+    Both equal the tank pressure (1e5 Pa in config, = paper Table 3's P_pump(0)).
+    """
+    return (h.tank_pressure, h.tank_pressure)
+
+
+@njit
+def smooth_pos(x, eps):
+    """Smooth max(x, 0): 0.5 (x + sqrt(x^2 + eps^2)); error <= eps/2, C-infinity."""
+    return 0.5 * (x + math.sqrt(x * x + eps * eps))
+
+
+@njit
+def orifice_flow(cd, area, dp, rho, p_transition):
+    """Regularised turbulent orifice flow [m^3/s] (reference/parameters.md 7.1).
+
+    Q = C_d A sqrt(2/rho) dP / (dP^2 + p_tr^2)^(1/4): odd in dP, strictly
+    increasing, linear (laminar-like) for abs(dP) << p_tr and the turbulent law
+    C_d A sqrt(2 abs(dP)/rho) sgn(dP) for abs(dP) >> p_tr (relative error
+    p_tr^2/(4 dP^2)). A fixed transition pressure is used instead of Simscape's
+    Re_cr form: with Re_cr = 12 the transition for our ~25 mm^2 ports is ~1 Pa,
+    which would make every chamber next to an open port needlessly stiff.
+
+    cd [-], area [m^2] (>= 0), dp = P_up - P_down [Pa], rho [kg/m^3],
+    p_transition [Pa] (> 0). Returns Q > 0 from up to down.
+    """
+    return cd * area * math.sqrt(2.0 / rho) * dp / math.sqrt(math.sqrt(
+        dp * dp + p_transition * p_transition))
+
+
+@njit
+def orifice_conductance(cd, area, dp, rho, p_transition):
+    """dQ/d(dP) [m^3/(s Pa)] of :func:`orifice_flow` (> 0; for analytic Jacobians).
+
+    = C_d A sqrt(2/rho) (dP^2/2 + p_tr^2) / (dP^2 + p_tr^2)^(5/4).
+    """
+    x = dp * dp + p_transition * p_transition
+    return cd * area * math.sqrt(2.0 / rho) * (0.5 * dp * dp + p_transition * p_transition) \
+        / (x * math.sqrt(math.sqrt(x)))
+
+
+@njit
+def orifice_flow_hyd(h, area, p_up, p_down):
+    """Orifice flow [m^3/s] from p_up to p_down [Pa] through area [m^2] with ATF params h."""
+    return orifice_flow(h.discharge_coefficient, area, p_up - p_down, h.atf_density,
+                        h.orifice_transition_pressure)
+
+
+@njit
+def pump_flow(h, omega_e, p_out):
+    """Delivered pump flow Q_p [m^3/s] (Wilson-type model, reference/parameters.md 7.2).
+
+    Q_p = D_p omega - C_s D_p (P_out - P_tank)/mu, floored smoothly at 0
+    (ref. [24] compares such steady loss models; the pump is driven by the
+    engine crankshaft, omega_e [rad/s]). p_out [Pa abs] is the pump-head pressure.
+    """
+    dp = p_out - h.tank_pressure
+    q = h.pump_displacement * omega_e \
+        - h.pump_slip_coefficient * h.pump_displacement * dp / h.atf_viscosity
+    return smooth_pos(q, PUMP_FLOW_SMOOTHING)
+
+
+@njit
+def pump_torque(h, omega_e, p_out):
+    """Pump shaft torque [N m], a load on the engine (positive opposes omega_e > 0).
+
+    Wilson-type: T = [D_p dP (1 + C_f) + T_c0] tanh(omega/omega_s) + C_v mu D_p omega
+    (reference/parameters.md 7.2). The tanh makes the pressure and Coulomb
+    parts smooth and zero at rest (the pump does not motor backwards, as the
+    delivered flow is >= 0); omega_s = PUMP_SPEED_SMOOTHING.
+    """
+    dp = p_out - h.tank_pressure
+    sgn = math.tanh(omega_e / PUMP_SPEED_SMOOTHING)
+    return (h.pump_displacement * dp * (1.0 + h.pump_coulomb_coefficient)
+            + h.pump_drag_torque) * sgn \
+        + h.pump_viscous_coefficient * h.atf_viscosity * h.pump_displacement * omega_e
+
+
+@njit
+def relief_area(h, p):
+    """Opening area [m^2] of the direct-acting relief valve at inlet pressure p [Pa abs].
+
+    A_rv = k_rv max(0, P - P_crack) (reference/parameters.md 7.3), with the
+    max smoothed over the orifice transition pressure so the flow is smooth at
+    the cracking point (the tail leaks 3e-8 m^3/s at 1 MPa below crack, i.e.
+    1e-4 of the pump flow at idle).
+    """
+    return h.relief_area_gain * smooth_pos(p - h.relief_crack_pressure,
+                                           h.orifice_transition_pressure)
+
+
+@njit
+def relief_flow(h, p):
+    """Quasi-static relief-valve flow [m^3/s] from the pump line at p [Pa abs] to tank."""
+    return orifice_flow_hyd(h, relief_area(h, p), p, h.tank_pressure)
+
+
+@njit
+def reducer_area(h, p_reduced):
+    """Reducing-valve flow area [m^2] versus its outlet pressure [Pa abs].
+
+    Fully open (A_max) at or below P_set - band, closed at and above P_set,
+    with a C1 cubic smoothstep in between (reference/parameters.md 7.3 uses a
+    linear closure over the band; the smoothstep keeps the Jacobian continuous).
+    Exactly zero above the set point, so a line with no draw holds P_set.
+    """
+    x = (h.reducer_set_pressure - p_reduced) / h.reducer_band
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return h.reducer_max_area
+    return h.reducer_max_area * x * x * (3.0 - 2.0 * x)
+
+
+@njit
+def reducing_valve_flow(h, p_supply, p_reduced):
+    """Flow [m^3/s] from the pump line (p_supply) into the reduced line (p_reduced).
+
+    Quasi-static 2-way reducing valve: an orifice whose area closes as the
+    outlet reaches the set point (:func:`reducer_area`). Flow reverses only
+    when the pump line is below the reduced line while the valve is open
+    (e.g. engine stopping), and then only through the valve's own area.
+    """
+    return orifice_flow_hyd(h, reducer_area(h, p_reduced), p_supply, p_reduced)
+
+
+@njit
+def lube_flow(h, p_pump):
+    """Lubrication/cooler bleed [m^3/s] from the pump line (laminar, K_lube (P - P_tank))."""
+    return h.lube_bleed_conductance * (p_pump - h.tank_pressure)
+
+
+@njit
+def supply_derivatives(h, omega_e, p_pump, p_red, q_drawn_pump, q_drawn_red):
+    """Pump-line and reduced-line pressure dynamics.
+
+    dP_pump/dt = B/V_line (Q_p - Q_relief - Q_reducer - Q_lube - q_drawn_pump)
+    dP_red/dt  = B/V_red  (Q_reducer - q_drawn_red)
+    (paper Section VII, assumption 3: constant capacitance B_hyd/V, eq. 34 text;
+    reference/parameters.md 7.2).
+
+    Inputs: omega_e [rad/s] engine (= pump) speed; p_pump, p_red [Pa abs];
+    q_drawn_pump [m^3/s] total flow taken from the pump line by the DCVs
+    (their ``q_supply``); q_drawn_red [m^3/s] total flow taken from the reduced
+    line by the six clutch on/off solenoid valves.
+    Returns (dp_pump/dt [Pa/s], dp_red/dt [Pa/s], pump torque on the engine [N m]).
+    """
+    q_p = pump_flow(h, omega_e, p_pump)
+    q_rel = relief_flow(h, p_pump)
+    q_red = reducing_valve_flow(h, p_pump, p_red)
+    q_lub = lube_flow(h, p_pump)
+    dp_pump = h.bulk_modulus / h.pump_line_volume * (q_p - q_rel - q_red - q_lub - q_drawn_pump)
+    dp_red = h.bulk_modulus / h.reduced_line_volume * (q_red - q_drawn_red)
+    return dp_pump, dp_red, pump_torque(h, omega_e, p_pump)

@@ -1,0 +1,456 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""The aggregate: every subsystem wired into one powertrain + vehicle model.
+
+:func:`evaluate` computes, for a state x, held inputs u and discrete modes,
+the state derivative, the derived outputs (layout.OUTPUTS) and the constraint
+torques of the locked elements. It is one compiled function (numba) because
+the integrator calls it ~1e4-1e5 times per simulated second.
+
+Mechanics. The rigid bodies are collected in ten generalised speeds
+
+    q = (w_e, w_t, w_s, v_tc, w_tcc, w_rg, w_fc, w_rc, w_scvt, v_x)
+
+with a symmetric mass matrix M: the converter's fluid coupling of eq. (1)
+(rows of (1e) scaled by rho A make it symmetric), the planetary inertia matrix
+from (9)-(11) in (w_t = w_sg, w_rg) with the carrier and the CVT primary pulley
+as the algebraic body of (8), the secondary pulley with the wheels reflected
+through the final drive (eq. 36 substituted in 27, as Section IX-A says).
+
+Stick/slip. A friction element that sticks is a constraint, not a stiff spring
+(reference: the numerics note; Modelica's friction elements do the same): the
+TCC plate merges with the impeller (eq. 2), a clutch body with the ring gear
+(eq. 20 "stick"), the stator is held at rest by its one-way clutch, the wheels
+by the brake. With the map N from the free speeds to q, the accelerations solve
+(N^T M N) a = N^T F, and the residual M (N a) - F on the stuck body is the
+torque the element must transmit: the integrator locates its crossing of the
+static capacity (break-away) and the slip's zero crossing (lock-up) as events,
+so the switching does not depend on how the solver steps (it replaces the
+paper's "|dw| < 1e-8 for 200 solver iterations" rule of Section XI).
+"""
+import math
+
+import numpy as np
+
+from . import layout as L
+from .brake import brake_derivatives, brake_torque_capacity
+from .clutch import pack_force, piston_derivatives, slip_torque, static_capacity
+from .cvt import (belt_slip, belt_torques, clamping_forces, equilibrium_force_ratio,
+                  radii_from_ratio, ratio_rate, sheave_position, traction_coefficient)
+from .dcv import dcv_derivatives, dcv_mode
+from .engine import engine_torques, manifold_pressure_derivative
+from .hydraulics import orifice_flow_hyd, supply_derivatives
+from .jit import njit
+from .planetary import carrier_speed, carrier_coefficients, inertia_matrix
+from .solenoid import onoff_solenoid_derivatives, onoff_valve_area
+from .throttle_actuator import throttle_actuator_derivatives, throttle_angle
+from .torque_converter import fluid_torques, loop_head
+from .tyre import longitudinal_force, regularized_slip, rolling_resistance
+from .vehicle import aero_drag, grade_force, normal_load
+
+# Positions in the parameter tuple P (see model.params_bundle).
+(K_TH, K_ENG, K_TC, K_TCC, K_FC, K_RC, K_PG, K_CVT, K_HYD, K_OSOL, K_DSOL, K_DCV,
+ K_TYRE, K_BRAKE, K_VEH) = range(15)
+PARAM_SECTIONS = ('throttle_actuator', 'engine', 'torque_converter', 'tcc', 'forward_clutch',
+                  'reverse_clutch', 'planetary', 'cvt', 'hydraulics', 'onoff_solenoid',
+                  'dcv_solenoid', 'dcv', 'tyre', 'brake', 'vehicle')
+
+# Positions in the constant vector (quantities derived once from the parameters).
+C_BELT_LENGTH, C_PEAK_SLIP, C_WHEEL_EPS = range(3)
+N_CONSTS = 3
+
+# Generalised speeds of the mechanical part, and where each lives in x.
+(D_E, D_T, D_S, D_V, D_TCC, D_RG, D_FC, D_RC, D_SC, D_VX) = range(10)
+N_DOF = 10
+DOF_STATE = np.array([L.W_E, L.W_T, L.W_S, L.V_TC, L.W_TCC, L.W_RG, L.W_FC, L.W_RC,
+                      L.W_SCVT, L.V_X], dtype=np.int64)
+
+# Constraint torques reported for the switching logic (lam vector).
+(LAM_TCC, CAP_TCC, LAM_FC, CAP_FC, LAM_RC, CAP_RC, LAM_STATOR, LAM_WHEEL,
+ CAP_WHEEL) = range(9)
+N_LAM = 9
+
+
+@njit
+def _solve_mechanics(m, f, modes, acc, resid):
+    """Solve the constrained rigid-body accelerations; fill acc and resid (M acc - f)."""
+    rep = np.arange(N_DOF)
+    if modes[L.M_TCC]:
+        rep[D_TCC] = D_E
+    if modes[L.M_FC]:
+        rep[D_FC] = D_RG
+    if modes[L.M_RC]:
+        rep[D_RC] = D_RG
+    if modes[L.M_STATOR]:
+        rep[D_S] = -1
+    if modes[L.M_WHEEL]:
+        rep[D_SC] = -1
+    idx = np.full(N_DOF, -1)
+    k = 0
+    for j in range(N_DOF):
+        if rep[j] == j:
+            idx[j] = k
+            k += 1
+    mr = np.zeros((k, k))
+    fr = np.zeros(k)
+    for i in range(N_DOF):
+        if rep[i] < 0:
+            continue
+        a = idx[rep[i]]
+        fr[a] += f[i]
+        for j in range(N_DOF):
+            if rep[j] < 0:
+                continue
+            mr[a, idx[rep[j]]] += m[i, j]
+    ar = np.linalg.solve(mr, fr)
+    for j in range(N_DOF):
+        acc[j] = ar[idx[rep[j]]] if rep[j] >= 0 else 0.0
+    for i in range(N_DOF):
+        s = -f[i]
+        for j in range(N_DOF):
+            s += m[i, j] * acc[j]
+        resid[i] = s
+
+
+@njit
+def _clutch_piston(c, hyd, osol, x, dx, ip, si, w_house, p_red):
+    """Piston chamber of one clutch (eq. 4-6): fill dx, return (inflow, normal force).
+
+    ip: index of the chamber pressure (then stroke, velocity); si: index of the
+    inflow solenoid stroke (the outflow solenoid's stroke is at si + 2);
+    w_house: speed of the rotating piston housing for the centrifugal term (5):
+    the converter cover (engine) for the TCC, the ring-gear drum for the forward
+    clutch, the stationary case for the reverse clutch.
+    """
+    p_ch = x[ip]
+    q_in = orifice_flow_hyd(hyd, onoff_valve_area(osol, x[si]), p_red, p_ch)
+    q_out = orifice_flow_hyd(hyd, onoff_valve_area(osol, x[si + 2]), p_ch, hyd.tank_pressure)
+    dp, ds, dv = piston_derivatives(c, hyd.bulk_modulus, hyd.atf_density, hyd.tank_pressure,
+                                    p_ch, x[ip + 1], x[ip + 2], w_house, q_in, q_out)
+    dx[ip] = dp
+    dx[ip + 1] = ds
+    dx[ip + 2] = dv
+    return q_in, pack_force(c, x[ip + 1], x[ip + 2])
+
+
+@njit
+def evaluate(x, u, modes, P, consts, dx, y, lam):
+    """Fill dx (state derivative), y (layout.OUTPUTS) and lam (constraint torques)."""
+    th = P[K_TH]
+    eng = P[K_ENG]
+    tc = P[K_TC]
+    tcc = P[K_TCC]
+    fcp = P[K_FC]
+    rcp = P[K_RC]
+    pg = P[K_PG]
+    cv = P[K_CVT]
+    hyd = P[K_HYD]
+    osol = P[K_OSOL]
+    dsol = P[K_DSOL]
+    dcv = P[K_DCV]
+    tyre = P[K_TYRE]
+    brk = P[K_BRAKE]
+    veh = P[K_VEH]
+    p_tank = hyd.tank_pressure
+
+    # --- throttle actuator and engine (Section VIII, [4], [28]) ---
+    di, dth, dw = throttle_actuator_derivatives(th, u[L.U_THROTTLE], x[L.I_EM], x[L.TH_EM],
+                                                x[L.W_EM])
+    dx[L.I_EM] = di
+    dx[L.TH_EM] = dth
+    dx[L.W_EM] = dw
+    alpha = throttle_angle(th, x[L.TH_EM])
+    w_e = x[L.W_E]
+    p_m = x[L.P_MAN]
+    dx[L.P_MAN] = manifold_pressure_derivative(eng, alpha, p_m, w_e)
+    _t_ind, _t_loss, t_eng = engine_torques(eng, p_m, w_e)
+
+    # --- on/off solenoid valves of the three clutches (Table 3 states) ---
+    s_in_idx = (L.I_TCC_IN, L.I_FC_IN, L.I_RC_IN)
+    u_in_idx = (L.U_TCC_IN, L.U_FC_IN, L.U_RC_IN)
+    u_out_idx = (L.U_TCC_OUT, L.U_FC_OUT, L.U_RC_OUT)
+    for k in range(3):
+        ii = s_in_idx[k]
+        di_in, ds_in = onoff_solenoid_derivatives(osol, u[u_in_idx[k]], x[ii], x[ii + 1])
+        dx[ii] = di_in
+        dx[ii + 1] = ds_in
+        io = ii + 2
+        di_out, ds_out = onoff_solenoid_derivatives(osol, u[u_out_idx[k]], x[io], x[io + 1])
+        dx[io] = di_out
+        dx[io + 1] = ds_out
+
+    # --- clutch pistons (eq. 4-6), fed from the reduced line, drained to tank ---
+    p_red = x[L.P_RED]
+    q_tcc, fn_tcc = _clutch_piston(tcc, hyd, osol, x, dx, L.P_TCP, L.S_TCC_IN, w_e, p_red)
+    q_fc, fn_fc = _clutch_piston(fcp, hyd, osol, x, dx, L.P_FCP, L.S_FC_IN, x[L.W_RG], p_red)
+    q_rc, fn_rc = _clutch_piston(rcp, hyd, osol, x, dx, L.P_RCP, L.S_RC_IN, 0.0, p_red)
+    q_red_drawn = q_tcc + q_fc + q_rc
+
+    # --- CVT variator (eq. 22-29) and its DCVs (eq. 30-34) ---
+    r_g = x[L.R_G]
+    w_sg = x[L.W_T]
+    w_rg = x[L.W_RG]
+    w_c = carrier_speed(pg, w_sg, w_rg)
+    w_sc = x[L.W_SCVT]
+    r_p, r_s, drp_drg = radii_from_ratio(cv, r_g, consts[C_BELT_LENGTH])
+    x_p = sheave_position(cv, r_p)
+    x_s = sheave_position(cv, r_s)
+    p_cyl_p = x[L.P_CYL_P]
+    p_cyl_s = x[L.P_CYL_S]
+    f_p, f_s = clamping_forces(cv, p_cyl_p - p_tank, p_cyl_s - p_tank, w_c, w_sc, x_s)
+    kappa = equilibrium_force_ratio(cv, r_g, p_cyl_s - p_tank)
+    dr_g = ratio_rate(cv, r_g, w_c, r_p, f_p, f_s, kappa)
+    dx[L.R_G] = dr_g
+    slip = belt_slip(cv, w_c, w_sc, r_p, r_s)
+    mu = traction_coefficient(cv, 100.0 * slip, consts[C_PEAK_SLIP])  # (28) in percent
+    tau_p, tau_s = belt_torques(cv, mu, r_p, r_s, f_p, f_s)
+    # Pulley cylinders after [14]: dP/dt = B / (V0 + A x) (Q - A dx/dt), x from (25).
+    drp = drp_drg * dr_g
+    drs = (drp - r_s * dr_g) / r_g  # R_s = R_p / r_g
+    k_x = 2.0 * math.tan(cv.wedge_angle)
+
+    q_pump_drawn = 0.0
+    for k in range(2):
+        if k == 0:
+            base = L.S_DCVP
+            p_cyl = p_cyl_p
+            ul = u[L.U_DCVP_L]
+            ur = u[L.U_DCVP_R]
+        else:
+            base = L.S_DCVS
+            p_cyl = p_cyl_s
+            ul = u[L.U_DCVS_L]
+            ur = u[L.U_DCVS_R]
+        (ds_, dv_, dil, dir_, dpv, dpl, dpr, q_cyl, q_sup) = dcv_derivatives(
+            dcv, hyd, dsol, x[base], x[base + 1], x[base + 2], x[base + 3], x[base + 4],
+            x[base + 5], x[base + 6], x[L.P_PUMP], p_cyl, ul, ur)
+        dx[base] = ds_
+        dx[base + 1] = dv_
+        dx[base + 2] = dil
+        dx[base + 3] = dir_
+        dx[base + 4] = dpv
+        dx[base + 5] = dpl
+        dx[base + 6] = dpr
+        q_pump_drawn += q_sup
+        if k == 0:
+            vol = cv.primary_dead_volume + cv.primary_piston_area * x_p
+            dx[L.P_CYL_P] = hyd.bulk_modulus / vol * (q_cyl - cv.primary_piston_area * k_x * drp)
+        else:
+            vol = cv.secondary_dead_volume + cv.secondary_piston_area * x_s
+            dx[L.P_CYL_S] = (hyd.bulk_modulus / vol
+                             * (q_cyl - cv.secondary_piston_area * k_x * drs))
+
+    # --- hydraulic supply: pump head and reduced line (Section VII, [24]) ---
+    dpp, dpr_, t_pump = supply_derivatives(hyd, w_e, x[L.P_PUMP], p_red, q_pump_drawn,
+                                           q_red_drawn)
+    dx[L.P_PUMP] = dpp
+    dx[L.P_RED] = dpr_
+
+    # --- brake (Gerdes [29]), tyre (37, [6]), road loads (35) ---
+    da, dwp = brake_derivatives(brk, u[L.U_BRAKE], p_m, x[L.P_BRK_APPLY], x[L.P_BRK_WHEEL])
+    dx[L.P_BRK_APPLY] = da
+    dx[L.P_BRK_WHEEL] = dwp
+    t_brake_cap = brake_torque_capacity(brk, x[L.P_BRK_WHEEL])
+    r_d = veh.final_drive_ratio
+    w_w = r_d * w_sc
+    v_x = x[L.V_X]
+    f_z = normal_load(veh)
+    kap = regularized_slip(v_x, w_w, veh.wheel_radius, tyre.slip_speed_floor)
+    f_x = longitudinal_force(tyre, kap, f_z)
+    f_road = rolling_resistance(tyre, v_x, f_z) + grade_force(veh) + aero_drag(veh, v_x)
+
+    # --- torque converter fluid (eq. 1, Hrovat [3]) ---
+    w_s = x[L.W_S]
+    v_tc = x[L.V_TC]
+    t_i0, t_t0, t_s0 = fluid_torques(tc, w_e, w_sg, w_s, v_tc)
+    head = loop_head(tc, w_e, w_sg, w_s, v_tc)
+
+    # --- friction elements while slipping (eq. 3, 20, 21) ---
+    w_tcc = x[L.W_TCC]
+    w_fc = x[L.W_FC]
+    w_rc = x[L.W_RC]
+    # The TCC plate is dragged towards the impeller: eq. (3) prints
+    # w_r = w_tcc - w_i with +tau on the plate, which would push the plate away
+    # from the impeller's speed; the dissipative sign is used here.
+    t_tcc = 0.0 if modes[L.M_TCC] else slip_torque(tcc, fn_tcc, w_e - w_tcc)
+    t_fc = 0.0 if modes[L.M_FC] else slip_torque(fcp, fn_fc, w_rg - w_fc)
+    t_rc = 0.0 if modes[L.M_RC] else slip_torque(rcp, fn_rc, w_rg - w_rc)
+    t_damp_tcc = tcc.torsional_damping * (w_tcc - w_sg) + tcc.torsional_stiffness * x[L.TH_TCC]
+    t_damp_fc = fcp.torsional_damping * (w_sg - w_fc) + fcp.torsional_stiffness * x[L.TH_FC]
+    t_damp_rc = -rcp.torsional_damping * w_rc - rcp.torsional_stiffness * x[L.TH_RC]
+    # Brake and differential act on the secondary shaft (wheels reflected by r_d).
+    if modes[L.M_WHEEL]:
+        t_brake_w = 0.0
+    else:
+        t_brake_w = -t_brake_cap * math.tanh(w_w / consts[C_WHEEL_EPS])
+    # Differential loss (1 - eta_d) of the transmitted belt torque, always
+    # dissipative: eq. (36)'s 1/eta_d is energy-correct only for power flowing
+    # back from the wheels, and would create energy when coasting.
+    t_diff_loss = (1.0 - veh.differential_efficiency) * abs(tau_s) * math.tanh(
+        w_w / veh.differential_loss_speed)
+
+    # --- mass matrix and forces of the generalised speeds ---
+    m = np.zeros((N_DOF, N_DOF))
+    f = np.zeros(N_DOF)
+    rho_a = tc.fluid_density * tc.flow_area
+    m11, m12, m22 = inertia_matrix(pg, cv.primary_inertia)
+    cs, cr = carrier_coefficients(pg)
+    m[D_E, D_E] = eng.crank_inertia + tc.impeller_inertia
+    m[D_T, D_T] = tc.turbine_inertia + m11
+    m[D_T, D_RG] = m12
+    m[D_RG, D_T] = m12
+    m[D_RG, D_RG] = m22
+    m[D_S, D_S] = tc.stator_inertia
+    m[D_E, D_V] = rho_a * tc.impeller_shape
+    m[D_V, D_E] = m[D_E, D_V]
+    m[D_T, D_V] = rho_a * tc.turbine_shape
+    m[D_V, D_T] = m[D_T, D_V]
+    m[D_S, D_V] = rho_a * tc.stator_shape
+    m[D_V, D_S] = m[D_S, D_V]
+    m[D_V, D_V] = rho_a * tc.fluid_inertia_length
+    m[D_TCC, D_TCC] = tcc.body_inertia
+    m[D_FC, D_FC] = fcp.body_inertia
+    m[D_RC, D_RC] = rcp.body_inertia
+    m[D_SC, D_SC] = cv.secondary_inertia + r_d * r_d * veh.wheel_inertia
+    m[D_VX, D_VX] = veh.mass
+    tau_carrier = -tau_p  # belt load on the carrier / primary pulley (eq. 27)
+    f[D_E] = t_eng - t_pump - t_i0 - t_tcc  # (1a), tau_i = tau_le
+    f[D_T] = t_t0 + t_damp_tcc - t_damp_fc + cs * tau_carrier  # (1b) + (15a)
+    f[D_S] = -t_s0  # (1c)
+    f[D_V] = rho_a * head  # (1e) x rho A
+    f[D_TCC] = t_tcc - t_damp_tcc  # (1d)
+    f[D_RG] = -t_fc - t_rc + cr * tau_carrier  # (15b), (20)
+    f[D_FC] = t_fc + t_damp_fc  # (21)
+    f[D_RC] = t_rc + t_damp_rc  # (21)
+    f[D_SC] = tau_s - t_diff_loss + r_d * (t_brake_w - veh.wheel_radius * f_x)  # (27), (36)
+    f[D_VX] = f_x - f_road  # (35)
+
+    acc = np.zeros(N_DOF)
+    resid = np.zeros(N_DOF)
+    _solve_mechanics(m, f, modes, acc, resid)
+    for j in range(N_DOF):
+        dx[DOF_STATE[j]] = acc[j]
+    dx[L.TH_TCC] = w_tcc - w_sg
+    dx[L.TH_FC] = w_sg - w_fc
+    dx[L.TH_RC] = w_rc
+    dx[L.X_DIST] = v_x
+
+    # --- constraint torques of the stuck elements, for the switching logic ---
+    lam[LAM_TCC] = resid[D_TCC]
+    lam[CAP_TCC] = static_capacity(tcc, fn_tcc)
+    lam[LAM_FC] = resid[D_FC]
+    lam[CAP_FC] = static_capacity(fcp, fn_fc)
+    lam[LAM_RC] = resid[D_RC]
+    lam[CAP_RC] = static_capacity(rcp, fn_rc)
+    lam[LAM_STATOR] = resid[D_S]
+    lam[LAM_WHEEL] = resid[D_SC]
+    lam[CAP_WHEEL] = r_d * t_brake_cap
+
+    # --- derived outputs ---
+    y[L.Y_ALPHA] = alpha
+    y[L.Y_T_ENG] = t_eng
+    y[L.Y_T_PUMP] = t_pump
+    y[L.Y_T_IMP] = t_i0
+    y[L.Y_T_TURB] = t_t0
+    y[L.Y_T_STAT] = resid[D_S] if modes[L.M_STATOR] else 0.0
+    y[L.Y_TC_SR] = w_sg / w_e if abs(w_e) > 1.0 else 0.0
+    y[L.Y_TC_TR] = t_t0 / t_i0 if abs(t_i0) > 1e-3 else 0.0
+    y[L.Y_T_TCC] = resid[D_TCC] if modes[L.M_TCC] else t_tcc
+    y[L.Y_FN_TCC] = fn_tcc
+    y[L.Y_T_FC] = resid[D_FC] if modes[L.M_FC] else t_fc
+    y[L.Y_FN_FC] = fn_fc
+    y[L.Y_T_RC] = resid[D_RC] if modes[L.M_RC] else t_rc
+    y[L.Y_FN_RC] = fn_rc
+    y[L.Y_W_SUN] = w_sg
+    y[L.Y_W_C] = w_c
+    y[L.Y_R_P] = r_p
+    y[L.Y_R_S] = r_s
+    y[L.Y_CVT_SR] = w_sc / w_c if abs(w_c) > 1.0 else 0.0
+    y[L.Y_CVT_SLIP] = slip
+    y[L.Y_MU_CVT] = mu
+    y[L.Y_KAPPA] = kappa
+    y[L.Y_F_P] = f_p
+    y[L.Y_F_S] = f_s
+    y[L.Y_TAU_P] = tau_p
+    y[L.Y_W_WHEEL] = w_w
+    y[L.Y_TYRE_SLIP] = kap
+    y[L.Y_F_X] = f_x
+    y[L.Y_T_BRAKE] = -resid[D_SC] / r_d if modes[L.M_WHEEL] else t_brake_w
+    y[L.Y_BRAKE_CAP] = t_brake_cap
+    y[L.Y_DCVP_MODE] = dcv_mode(dcv, x[L.S_DCVP])
+    y[L.Y_DCVS_MODE] = dcv_mode(dcv, x[L.S_DCVS])
+
+
+@njit
+def derivatives(x, u, modes, P, consts):
+    """Return dx only (what the integrator needs)."""
+    dx = np.empty(L.N_STATES)
+    y = np.empty(L.N_OUTPUTS)
+    lam = np.empty(N_LAM)
+    evaluate(x, u, modes, P, consts, dx, y, lam)
+    return dx
+
+
+@njit
+def derivatives_and_lambdas(x, u, modes, P, consts):
+    """Return (dx, lam)."""
+    dx = np.empty(L.N_STATES)
+    y = np.empty(L.N_OUTPUTS)
+    lam = np.empty(N_LAM)
+    evaluate(x, u, modes, P, consts, dx, y, lam)
+    return dx, lam
+
+
+@njit
+def outputs(x, u, modes, P, consts):
+    """Return the derived outputs y (layout.OUTPUTS)."""
+    dx = np.empty(L.N_STATES)
+    y = np.empty(L.N_OUTPUTS)
+    lam = np.empty(N_LAM)
+    evaluate(x, u, modes, P, consts, dx, y, lam)
+    return y
+
+
+# Switching functions (see model.simulate): 5 lockable elements, then the 8
+# Table 2 mode boundaries of each DCV spool.
+N_LOCKABLE = 5
+N_DCV_BOUNDS = 8
+N_SWITCH = N_LOCKABLE + 2 * N_DCV_BOUNDS
+
+
+@njit
+def switching(x, u, modes, P, consts, bounds, g):
+    """Fill g with the switching functions.
+
+    A slipping element: its slip speed (zero = may stick). A stuck element:
+    its static capacity minus the torque it must transmit (zero = breaks
+    away). Stator: its speed while free, its reaction while held (the one-way
+    clutch can only push). DCV: spool position minus each mode boundary.
+    """
+    dx = np.empty(L.N_STATES)
+    y = np.empty(L.N_OUTPUTS)
+    lam = np.empty(N_LAM)
+    evaluate(x, u, modes, P, consts, dx, y, lam)
+    if modes[L.M_TCC]:
+        g[0] = lam[CAP_TCC] - abs(lam[LAM_TCC])
+    else:
+        g[0] = x[L.W_E] - x[L.W_TCC]
+    if modes[L.M_FC]:
+        g[1] = lam[CAP_FC] - abs(lam[LAM_FC])
+    else:
+        g[1] = x[L.W_RG] - x[L.W_FC]
+    if modes[L.M_RC]:
+        g[2] = lam[CAP_RC] - abs(lam[LAM_RC])
+    else:
+        g[2] = x[L.W_RG] - x[L.W_RC]
+    if modes[L.M_STATOR]:
+        g[3] = lam[LAM_STATOR]
+    else:
+        g[3] = x[L.W_S]
+    if modes[L.M_WHEEL]:
+        g[4] = lam[CAP_WHEEL] - abs(lam[LAM_WHEEL])
+    else:
+        g[4] = x[L.W_SCVT]
+    for j in range(N_DCV_BOUNDS):
+        g[N_LOCKABLE + j] = x[L.S_DCVP] - bounds[j]
+        g[N_LOCKABLE + N_DCV_BOUNDS + j] = x[L.S_DCVS] - bounds[j]

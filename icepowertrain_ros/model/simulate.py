@@ -1,0 +1,320 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Integrate the plant over control intervals with located mode switches.
+
+:meth:`PlantModel.advance` is the one entry point that both the offline runner
+and the plant node use: it integrates the aggregate (:mod:`.plant`) from a
+:class:`SimState` over ``dt`` with the inputs held (zero-order hold, Section
+XI: all inputs update every 0.1 s).
+
+Switching. Each lockable element (TCC, forward clutch, reverse clutch, stator
+one-way clutch, brake at standstill) has a switching function: its slip speed
+while it slips, its torque margin (capacity - |required torque|) while it
+sticks. Their zero crossings, and the DCV spool crossing a mode boundary of
+Table 2 (a kink in the flow areas of eq. 31), are located as terminal events
+on the solver's dense output; at each one the modes are resolved again (a
+stuck element whose required torque exceeds its static capacity breaks away,
+a slipping one whose slip has reached zero sticks if its capacity can hold
+it) and the integration restarts from the located point with continuous
+states. Switch times so do not depend on the solver's step sequence.
+"""
+from dataclasses import dataclass, field
+import math
+
+import numpy as np
+
+from . import layout as L
+from . import plant as PL
+from . import radau as RD
+from .cvt import design_belt_length, traction_peak_slip
+from .brake import brake_initial_state
+from .dcv import dcv_initial_state, dcv_mode_boundaries
+from .params import load_groups
+
+# Switching functions: 5 lockable elements, then 8 boundaries per DCV.
+N_LOCKABLE = PL.N_LOCKABLE
+N_DCV_BOUNDS = PL.N_DCV_BOUNDS
+N_SWITCH = PL.N_SWITCH
+SWITCH_NAMES = (('tcc', 'forward_clutch', 'reverse_clutch', 'stator', 'wheel')
+                + tuple(f'primary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS))
+                + tuple(f'secondary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS)))
+
+LOCK_SPEED_TOL = 1e-6     # [rad/s] slip below which a just-located zero may stick
+REARM_WINDOW = 1e-3       # [s] a switching function found at zero is ignored this long
+MAX_EVENTS_PER_INTERVAL = 500
+
+
+class SolverError(RuntimeError):
+    """The integration failed; says which subsystem's states went bad and when."""
+
+    def __init__(self, message, t, subsystem=None):
+        super().__init__(message)
+        self.t = t
+        self.subsystem = subsystem
+
+
+class InputError(ValueError):
+    """An input is NaN or outside its range (layout.INPUTS)."""
+
+
+@dataclass
+class SimState:
+    """Plant state between control intervals: time, continuous state, modes."""
+
+    t: float
+    x: np.ndarray
+    modes: np.ndarray
+    h: float = 1e-6  # the integrator's next step size: part of the state, so that
+    #                  advance() is a pure function of (state, inputs, dt)
+
+    def copy(self):
+        return SimState(self.t, self.x.copy(), self.modes.copy(), self.h)
+
+    def named(self):
+        """Return ``{state name: value}``."""
+        return dict(zip(L.STATE_NAMES, self.x.tolist()))
+
+
+@dataclass
+class StepInfo:
+    """What happened during one advance()."""
+
+    n_rhs: int = 0
+    n_jac: int = 0
+    n_steps: int = 0
+    events: list = field(default_factory=list)  # (t, switch name, modes after)
+    samples_t: list = field(default_factory=list)
+    samples_x: list = field(default_factory=list)
+    samples_modes: list = field(default_factory=list)
+
+
+def subsystem_of_state(index):
+    """Name the subsystem that owns a state index (for error messages)."""
+    name = L.STATE_NAMES[index]
+    for prefix, sub in (('throttle', 'throttle actuator'), ('manifold', 'engine'),
+                        ('engine', 'engine'), ('turbine', 'torque converter'),
+                        ('stator', 'torque converter'), ('tc_', 'torque converter'),
+                        ('tcc_piston', 'TCC piston hydraulics'), ('tcc_in', 'solenoid valves'),
+                        ('tcc_out', 'solenoid valves'), ('tcc', 'torque converter clutch'),
+                        ('ring', 'planetary gear set'), ('forward_clutch', 'forward clutch'),
+                        ('reverse_clutch', 'reverse clutch'),
+                        ('forward_piston', 'forward clutch hydraulics'),
+                        ('reverse_piston', 'reverse clutch hydraulics'),
+                        ('forward_', 'solenoid valves'), ('reverse_', 'solenoid valves'),
+                        ('pump', 'hydraulic supply'), ('reduced', 'hydraulic supply'),
+                        ('cvt', 'CVT'), ('secondary_pulley', 'CVT'),
+                        ('primary_cylinder', 'CVT hydraulics'),
+                        ('secondary_cylinder', 'CVT hydraulics'),
+                        ('primary_dcv', 'primary DCV'), ('secondary_dcv', 'secondary DCV'),
+                        ('brake', 'brake'), ('vehicle', 'vehicle'), ('distance', 'vehicle')):
+        if name.startswith(prefix):
+            return sub
+    return 'plant'
+
+
+class PlantModel:
+    """The aggregated powertrain with its parameters; stateless apart from them."""
+
+    def __init__(self, groups, rtol=1e-6, atol_scale=1e-6):
+        missing = [s for s in PL.PARAM_SECTIONS if s not in groups]
+        if missing:
+            raise ValueError(f'missing parameter sections: {", ".join(missing)}')
+        self.groups = groups
+        self.P = tuple(groups[s].as_tuple() for s in PL.PARAM_SECTIONS)
+        cv = self.P[PL.K_CVT]
+        self.consts = np.zeros(PL.N_CONSTS)
+        self.consts[PL.C_BELT_LENGTH] = design_belt_length(cv)
+        self.consts[PL.C_PEAK_SLIP] = traction_peak_slip(cv)
+        self.consts[PL.C_WHEEL_EPS] = 1e-3
+        self.dcv_bounds = np.array(dcv_mode_boundaries(self.P[PL.K_DCV]), dtype=float)
+        self.rtol = rtol
+        self.atol = self._atol(atol_scale)
+        self.typical = self._atol(1.0)
+
+    @classmethod
+    def from_config(cls, directory=None, overrides=None, **kwargs):
+        """Build from the parameter files of ``config/plant`` (validated)."""
+        return cls(load_groups(directory, overrides), **kwargs)
+
+    @staticmethod
+    def _atol(scale):
+        """Absolute tolerances per state, scaled to each state's unit."""
+        unit_scale = {'A': 1.0, 'rad': 1.0, 'rad/s': 10.0, 'Pa': 1e5, 'm': 1e-2, 'm/s': 1.0,
+                      '-': 1.0}
+        return np.array([scale * unit_scale.get(s[1], 1.0) for s in L.STATES])
+
+    # ----------------------------------------------------------------- state
+    def initial_state(self):
+        """Initial conditions of Table 3 (the rest at rest / ambient), modes resolved."""
+        hyd = self.P[PL.K_HYD]
+        x = np.zeros(L.N_STATES)
+        x[L.P_MAN] = 1.1e5            # Table 3
+        x[L.W_E] = 0.01               # Table 3: the starter's kick
+        for i in (L.P_TCP, L.P_FCP, L.P_RCP, L.P_PUMP, L.P_RED):
+            x[i] = 1e5                # Table 3
+        x[L.R_G] = 0.4352             # Table 3
+        x[L.P_CYL_P] = 2.64e6         # Table 3
+        x[L.P_CYL_S] = 3.0e6          # Table 3
+        x[L.S_DCVP] = x[L.S_DCVS] = 23.5e-3   # Table 3 (hold centre)
+        # DCV spool at its hold centre, chambers at the cylinder pressure (dcv.py).
+        for base, p_cyl in ((L.S_DCVP, x[L.P_CYL_P]), (L.S_DCVS, x[L.P_CYL_S])):
+            x[base:base + 7] = dcv_initial_state(self.P[PL.K_DCV], p_cyl)
+        # Brake at rest (brake.py): apply chamber at the vacuum, no wheel pressure.
+        x[L.P_BRK_APPLY], x[L.P_BRK_WHEEL] = brake_initial_state(self.P[PL.K_BRAKE], x[L.P_MAN])
+        modes = np.zeros(L.N_MODES, dtype=np.int64)
+        u = np.zeros(L.N_INPUTS)
+        state = SimState(0.0, x, modes)
+        self.resolve_modes(state, u)
+        return state
+
+    def check_inputs(self, u):
+        """Return u as a float array; raise InputError on NaN or out-of-range values."""
+        u = np.asarray(u, dtype=float)
+        if u.shape != (L.N_INPUTS,):
+            raise InputError(f'expected {L.N_INPUTS} inputs ({", ".join(L.INPUT_NAMES)}), '
+                             f'got shape {u.shape}')
+        for k, (name, unit, _d, lo, hi) in enumerate(L.INPUTS):
+            if not math.isfinite(u[k]):
+                raise InputError(f'input {name} is {u[k]!r}')
+            if not lo <= u[k] <= hi:
+                raise InputError(f'input {name} = {u[k]:g} {unit} outside [{lo:g}, {hi:g}]')
+        return u
+
+    # ------------------------------------------------------------- switching
+    def switching_functions(self, x, u, modes):
+        """Values of the switching functions (plant.switching)."""
+        g = np.empty(N_SWITCH)
+        PL.switching(x, u, modes, self.P, self.consts, self.dcv_bounds, g)
+        return g
+
+    def resolve_modes(self, state, u):
+        """Make the modes consistent with the state: break away, or stick at zero slip.
+
+        Returns True if any mode changed. Speeds of a newly stuck element are
+        set equal to its partner's (they differ by less than LOCK_SPEED_TOL).
+        """
+        x, modes = state.x, state.modes
+        changed_any = False
+        for _ in range(4 * N_LOCKABLE):
+            _dx, lam = PL.derivatives_and_lambdas(x, u, modes, self.P, self.consts)
+            changed = False
+            # Break-away of stuck elements.
+            for k, lam_i, cap_i in ((L.M_TCC, PL.LAM_TCC, PL.CAP_TCC),
+                                    (L.M_FC, PL.LAM_FC, PL.CAP_FC),
+                                    (L.M_RC, PL.LAM_RC, PL.CAP_RC),
+                                    (L.M_WHEEL, PL.LAM_WHEEL, PL.CAP_WHEEL)):
+                if modes[k] and abs(lam[lam_i]) > lam[cap_i]:
+                    modes[k] = 0
+                    changed = True
+            if modes[L.M_STATOR] and lam[PL.LAM_STATOR] < 0.0:
+                modes[L.M_STATOR] = 0
+                changed = True
+            if changed:
+                changed_any = True
+                continue
+            # Sticking of slipping elements whose slip is (located) zero.
+            for k, a, b, lam_i, cap_i in (
+                    (L.M_TCC, L.W_TCC, L.W_E, PL.LAM_TCC, PL.CAP_TCC),
+                    (L.M_FC, L.W_FC, L.W_RG, PL.LAM_FC, PL.CAP_FC),
+                    (L.M_RC, L.W_RC, L.W_RG, PL.LAM_RC, PL.CAP_RC),
+                    (L.M_WHEEL, L.W_SCVT, -1, PL.LAM_WHEEL, PL.CAP_WHEEL),
+                    (L.M_STATOR, L.W_S, -1, PL.LAM_STATOR, -1)):
+                if modes[k]:
+                    continue
+                target = x[b] if b >= 0 else 0.0
+                if abs(x[a] - target) > LOCK_SPEED_TOL:
+                    continue
+                trial = modes.copy()
+                trial[k] = 1
+                xt = x.copy()
+                xt[a] = target
+                _dx, lt = PL.derivatives_and_lambdas(xt, u, trial, self.P, self.consts)
+                if cap_i < 0:
+                    ok = lt[lam_i] >= 0.0
+                else:
+                    ok = lt[cap_i] > 0.0 and abs(lt[lam_i]) <= lt[cap_i]
+                if ok:
+                    modes[:] = trial
+                    x[a] = target
+                    changed = True
+                    break
+            if not changed:
+                break
+            changed_any = True
+        return changed_any
+
+    # ------------------------------------------------------------ integration
+    def advance(self, state, inputs, dt, sample_dt=None):
+        """Integrate from ``state`` over ``dt`` [s] with ``inputs`` held; return (state, info).
+
+        ``sample_dt`` (optional) also returns samples on that grid within the
+        interval (for high-rate logs and plots); the last sample is the end state.
+        """
+        u = self.check_inputs(inputs)
+        if not dt > 0.0:
+            raise ValueError(f'dt must be positive, got {dt!r}')
+        st = state.copy()
+        info = StepInfo()
+        t_end = st.t + dt
+        # Re-resolve the modes for the new inputs (a capacity may have changed).
+        if self.resolve_modes(st, u):
+            info.events.append((st.t, 'inputs', st.modes.copy()))
+        if sample_dt:
+            n = int(round(dt / sample_dt))
+            sample_times = st.t + sample_dt * np.arange(1, n + 1)
+        else:
+            sample_times = np.empty(0)
+        samples = np.empty((len(sample_times), L.N_STATES))
+        stats = np.zeros(3, dtype=np.int64)
+        n_done = 0
+        n_events = 0
+        h = st.h
+        while st.t < t_end - 1e-12:
+            g0 = self.switching_functions(st.x, u, st.modes)
+            # A function sitting at zero (a switch just handled) is not armed until it
+            # has moved away; cap the segment so that it is re-armed soon.
+            armed = np.abs(g0) > 1e-12 * np.maximum(1.0, np.abs(g0))
+            armed &= g0 != 0.0
+            t_stop = t_end if armed.all() else min(t_end, st.t + REARM_WINDOW)
+            status, t_new, x_new, ev, h, ns = RD.integrate(
+                st.x, st.t, t_stop, u, st.modes, self.P, self.consts, self.rtol, self.atol,
+                self.typical, h, armed, self.dcv_bounds, sample_times[n_done:],
+                samples[n_done:], stats)
+            for j in range(ns):
+                info.samples_t.append(float(sample_times[n_done + j]))
+                info.samples_x.append(samples[n_done + j].copy())
+                info.samples_modes.append(st.modes.copy())
+            n_done += ns
+            if status < 0:
+                self._raise_failure(st, u, t_new, x_new, status)
+            st.t = float(t_new)
+            st.x = np.array(x_new)
+            if status == RD.ST_EVENT:
+                n_events += 1
+                if n_events > MAX_EVENTS_PER_INTERVAL:
+                    raise SolverError(
+                        f'more than {MAX_EVENTS_PER_INTERVAL} switching events within one '
+                        f'control interval at t = {st.t:.6f} s (chattering of '
+                        f'{SWITCH_NAMES[ev]})', st.t, SWITCH_NAMES[ev])
+                if ev < N_LOCKABLE:
+                    self.resolve_modes(st, u)
+                info.events.append((st.t, SWITCH_NAMES[ev], st.modes.copy()))
+        if abs(st.t - t_end) < 1e-9:
+            st.t = t_end
+        st.h = float(h)
+        info.n_rhs, info.n_jac, info.n_steps = (int(v) for v in stats)
+        return st, info
+
+    def _raise_failure(self, st, u, t, x, status):
+        bad = [i for i in range(L.N_STATES) if not math.isfinite(x[i])]
+        if not bad:
+            dx = PL.derivatives(np.asarray(x), u, st.modes, self.P, self.consts)
+            bad = [i for i in range(L.N_STATES) if not math.isfinite(dx[i])]
+        why = 'step size collapsed' if status == RD.ST_FAILED_STEP else 'non-finite state'
+        if bad:
+            sub = subsystem_of_state(bad[0])
+            names = ', '.join(L.STATE_NAMES[i] for i in bad[:4])
+            raise SolverError(f'solver failed at t = {t:.6f} s ({why}): {sub} states went bad '
+                              f'({names})', t, sub)
+        raise SolverError(f'solver failed at t = {t:.6f} s ({why}) from the state at '
+                          f't = {st.t:.6f} s', t)

@@ -1,0 +1,132 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Longitudinal vehicle and driveline: road loads of eq. (35), wheel of eq. (36).
+
+Quarter-car "average" model of Section IX: one equivalent wheel stands for
+all four (lumped inertia J_w of four wheels, all at the speed w_w = r_d w_scvt),
+the whole mass M_v is in (35) and the equivalent tyre carries F_z = M_v g
+cos(theta) (:func:`normal_load`). This is what "average behaviour" means: a
+real front-driven car puts ~60 % of M_v g on the driven axle and the rest
+rolls freely, which would only change the traction limit.
+
+  (35)  M_v dv_x/dt = F_x - R_x - M_v g sin(theta_road) - F_aero
+  (36)  J_w dw_w/dt = tau_w - R_w F_x  (- brake torque, applied by the aggregate)
+
+Decisions recorded here (reference/parameters.md sections 11, 12, 14):
+
+- Rolling resistance is applied once, as the body force R_x of (35)
+  (tyre.rolling_resistance). The paper's "+R_w R_x" in (36) together with the
+  "-R_x" of (35) would make the pair nearly lossless (the wheel gains what
+  the body loses: net power R_x (R_w w_w - v_x) ~ 0), so it is dropped.
+- Differential: w_w = r_d w_scvt as printed (r_d = 1/final-drive ratio < 1).
+  The printed tau_w = tau_d/(eta_d r_d) gives out more power than goes in
+  whenever the engine drives the wheels (correct only in overrun). Here
+  :func:`wheel_drive_torque` uses a dissipative constant-efficiency loss:
+  tau_w = (tau_d/r_d)(1 - (1 - eta_d) sgn(tau_d) tanh(w_w/w_eps)), i.e.
+  eta_d tau_d/r_d when the engine drives (tau_d w_w > 0) and
+  (2 - eta_d) tau_d/r_d (= tau_d/(eta_d r_d) to first order in 1 - eta_d,
+  0.16 % off at eta_d = 0.96) in overrun. It is continuous in tau_d (both
+  branches vanish at tau_d = 0), smooth in w_w, and never creates energy.
+- Final drive 4.5 (r_d = 1/4.5): with the paper's shift schedule (39) the
+  light-throttle upshift speeds 25 / 65 / 135 km/h give ~2400 / 4000 / 4600 rpm
+  (5.5 would give 2900 / 4900 / 5600 rpm, parameters.md 12), while the LOW
+  overall ratio 1/(0.4352 r_d) = 10.3 still gives ~0.8 g of launch traction
+  force at converter stall (2 x 140 N m).
+"""
+import dataclasses
+import math
+
+from icepowertrain_ros.model.jit import njit
+from icepowertrain_ros.model.params import ParamGroup, param, register_group
+
+__all__ = [
+    'VehicleParams', 'aero_drag', 'grade_force', 'normal_load', 'wheel_speed',
+    'wheel_drive_torque', 'secondary_load_torque',
+]
+
+
+@register_group
+@dataclasses.dataclass(frozen=True)
+class VehicleParams(ParamGroup):
+    """Mass, aerodynamics, road, wheel and final drive of the quarter-car model."""
+
+    SECTION = 'vehicle'
+
+    mass: float = param('kg', lo=200.0, hi=5000.0, doc='M_v: vehicle mass incl. driver (35)')
+    gravity: float = param('m/s^2', lo=9.7, hi=9.9, doc='g: gravitational acceleration (35)')
+    frontal_area: float = param('m^2', lo=0.5, hi=10.0, doc='A_f: frontal area (F_aero)')
+    drag_coefficient: float = param('-', lo=0.1, hi=1.5, doc='C_d: aerodynamic drag coefficient')
+    air_density: float = param('kg/m^3', lo=0.5, hi=1.5, doc='rho_air: air density')
+    road_slope: float = param(
+        'rad', lo=-0.5, hi=0.5, doc='theta_road: road slope, positive uphill (35)')
+    wheel_radius: float = param(
+        'm', lo=0.15, hi=0.6, doc='R_w: effective rolling radius of the tyre (36, 37)')
+    wheel_inertia: float = param(
+        'kg m^2', lo=0.1, hi=20.0, doc='J_w: lumped inertia of all four wheels (36)')
+    final_drive_ratio: float = param(
+        '-', lo=0.1, hi=0.5, doc='r_d: w_w = r_d w_scvt, paper convention (1/final drive) (36)')
+    differential_efficiency: float = param(
+        '-', lo=0.5, hi=1.0, doc='eta_d: differential efficiency (36)')
+    differential_loss_speed: float = param(
+        'rad/s', lo=1e-3, hi=10.0,
+        doc='w_eps: wheel speed over which the differential loss fades in at rest')
+
+
+@njit
+def aero_drag(v, v_x):
+    """Aerodynamic drag F_aero [N] with the sign of v_x [m/s]: subtract it in (35).
+
+    F_aero = 1/2 rho_air C_d A_f v_x abs(v_x) (still air): opposes motion in
+    Drive and in Reverse.
+    """
+    return 0.5 * v.air_density * v.drag_coefficient * v.frontal_area * v_x * abs(v_x)
+
+
+@njit
+def grade_force(v):
+    """Grade resistance M_v g sin(theta_road) [N] (35); positive uphill, subtract it."""
+    return v.mass * v.gravity * math.sin(v.road_slope)
+
+
+@njit
+def normal_load(v):
+    """Normal load on the equivalent tyre F_z = M_v g cos(theta_road) [N] (whole mass)."""
+    return v.mass * v.gravity * math.cos(v.road_slope)
+
+
+@njit
+def wheel_speed(v, omega_scvt):
+    """Wheel speed w_w = r_d w_scvt [rad/s] (36)."""
+    return v.final_drive_ratio * omega_scvt
+
+
+@njit
+def wheel_drive_torque(v, tau_d, omega_w):
+    """Drive torque at the wheel tau_w [N m] from the secondary-side torque tau_d [N m].
+
+    tau_w = (tau_d/r_d)(1 - (1 - eta_d) sgn(tau_d) tanh(w_w/w_eps)) (replaces
+    (36)'s tau_d/(eta_d r_d), see module doc); omega_w [rad/s]. The loss power
+    (tau_d/r_d) w_w - tau_w w_w is never negative.
+    """
+    if tau_d == 0.0:
+        return 0.0
+    loss = (1.0 - v.differential_efficiency) * math.tanh(omega_w / v.differential_loss_speed)
+    if tau_d < 0.0:
+        loss = -loss
+    return tau_d / v.final_drive_ratio * (1.0 - loss)
+
+
+@njit
+def secondary_load_torque(v, tau_w, omega_w):
+    """Inverse of :func:`wheel_drive_torque`: the tau_d [N m] that delivers tau_w [N m].
+
+    For eliminating tau_d between (27) and (36). The factor 1 - loss lies in
+    [eta_d, 2 - eta_d] > 0, so sgn(tau_d) = sgn(tau_w) and the inverse is
+    explicit and continuous.
+    """
+    if tau_w == 0.0:
+        return 0.0
+    loss = (1.0 - v.differential_efficiency) * math.tanh(omega_w / v.differential_loss_speed)
+    if tau_w < 0.0:
+        loss = -loss
+    return tau_w * v.final_drive_ratio / (1.0 - loss)

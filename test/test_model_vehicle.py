@@ -1,0 +1,192 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Vehicle road loads (eq. 35), differential (36) and a quarter-car coast-down with the tyre."""
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+import yaml
+
+from icepowertrain_ros.model import tyre as T
+from icepowertrain_ros.model import vehicle as V
+from icepowertrain_ros.model.params import ParameterError, load_group
+
+CONFIG = Path(__file__).resolve().parent.parent / 'config' / 'plant'
+
+
+def raw_section(name):
+    with open(CONFIG / f'{name}.yaml') as fh:
+        return yaml.safe_load(fh)[name]
+
+
+@pytest.fixture(scope='module')
+def vg():
+    return load_group(V.VehicleParams, raw_section('vehicle'), 'vehicle.yaml')
+
+
+@pytest.fixture(scope='module')
+def v(vg):
+    return vg.as_tuple()
+
+
+@pytest.fixture(scope='module')
+def t():
+    return load_group(T.TyreParams, raw_section('tyre'), 'tyre.yaml').as_tuple()
+
+
+# ---------------------------------------------------------------- parameters
+
+def test_missing_key_named():
+    sec = raw_section('vehicle')
+    del sec['wheel_inertia']
+    with pytest.raises(ParameterError, match='vehicle.wheel_inertia'):
+        load_group(V.VehicleParams, sec, 'vehicle.yaml')
+
+
+def test_wrong_unit_named():
+    sec = raw_section('vehicle')
+    sec['road_slope']['unit'] = 'deg'
+    with pytest.raises(ParameterError, match='vehicle.road_slope'):
+        load_group(V.VehicleParams, sec, 'vehicle.yaml')
+
+
+@pytest.mark.parametrize('key,value', [
+    ('final_drive_ratio', 4.5),     # final-drive ratio instead of the paper's r_d = 1/4.5
+    ('road_slope', 5.0),            # degrees instead of rad
+    ('wheel_radius', 290.0),        # mm instead of m
+    ('mass', -1200.0),
+    ('differential_efficiency', 96.0),   # percent
+])
+def test_bad_values_rejected(key, value):
+    sec = raw_section('vehicle')
+    sec[key]['value'] = value
+    with pytest.raises(ParameterError, match=f'vehicle.{key}'):
+        load_group(V.VehicleParams, sec, 'vehicle.yaml')
+
+
+# ---------------------------------------------------------------- road loads
+
+def test_aero_drag_opposes_motion(v):
+    for vx in (-10.0, -0.1, 0.1, 30.0):
+        f = V.aero_drag(v, vx)
+        assert f * vx > 0
+        assert V.aero_drag(v, -vx) == -f
+    assert V.aero_drag(v, 0.0) == 0.0
+    assert V.aero_drag(v, 30.0) == pytest.approx(
+        0.5 * v.air_density * v.drag_coefficient * v.frontal_area * 900.0)
+    # C^1 through zero (v|v|)
+    h = 1e-6
+    assert V.aero_drag(v, h) / h < 1e-3
+
+
+def test_grade_and_normal_load(vg):
+    v = vg.as_tuple()
+    assert V.grade_force(v) == 0.0
+    assert V.normal_load(v) == pytest.approx(v.mass * v.gravity)   # whole mass on one tyre
+    up = vg.replace(road_slope=0.05).as_tuple()
+    assert V.grade_force(up) == pytest.approx(v.mass * v.gravity * math.sin(0.05))
+    assert V.grade_force(vg.replace(road_slope=-0.05).as_tuple()) == -V.grade_force(up)
+    assert V.normal_load(up) == pytest.approx(v.mass * v.gravity * math.cos(0.05))
+
+
+# ---------------------------------------------------------------- differential (36)
+
+def test_wheel_speed_paper_convention(v):
+    assert V.wheel_speed(v, 100.0) == pytest.approx(100.0 / 4.5)
+
+
+def test_engine_speed_at_first_upshift(v):
+    """Hand check of the final-drive choice: 25 km/h in LOW (0.4352) -> ~2400 rpm."""
+    w_wheel = 25.0 / 3.6 / v.wheel_radius
+    w_primary = w_wheel / v.final_drive_ratio / 0.4352
+    assert 2200.0 < w_primary * 30 / math.pi < 2600.0
+
+
+def test_differential_efficiency_direction(v):
+    eta, rd = v.differential_efficiency, v.final_drive_ratio
+    w = 50.0          # wheel well above the smoothing speed
+    # engine drives the wheels: eta tau / r_d
+    assert V.wheel_drive_torque(v, 100.0, w) == pytest.approx(eta * 100.0 / rd, rel=1e-9)
+    assert V.wheel_drive_torque(v, -100.0, -w) == pytest.approx(-eta * 100.0 / rd, rel=1e-9)
+    # overrun (wheel drives the engine): the printed 1/(eta r_d) to first order in 1 - eta
+    over = V.wheel_drive_torque(v, -100.0, w)
+    assert over == pytest.approx(-100.0 / (eta * rd), rel=2 * (1 - eta) ** 2)
+    # at rest no loss; continuous through tau_d = 0
+    assert V.wheel_drive_torque(v, 100.0, 0.0) == pytest.approx(100.0 / rd)
+    assert V.wheel_drive_torque(v, 0.0, w) == 0.0
+    assert abs(V.wheel_drive_torque(v, 1e-9, w)) < 1e-7
+    assert abs(V.wheel_drive_torque(v, -1e-9, w)) < 1e-7
+
+
+def test_differential_never_creates_energy(v):
+    rng = np.random.default_rng(3)
+    for _ in range(5000):
+        tau_d = rng.uniform(-500, 500)
+        w_w = rng.uniform(-100, 100)
+        tau_w = V.wheel_drive_torque(v, tau_d, w_w)
+        p_in = tau_d * (w_w / v.final_drive_ratio)      # into the differential from the CVT
+        assert p_in - tau_w * w_w >= -1e-9
+        assert V.secondary_load_torque(v, tau_w, w_w) == pytest.approx(tau_d, rel=1e-12,
+                                                                       abs=1e-12)
+
+
+# ---------------------------------------------------------------- quarter-car coast-down
+
+def _coast(v, t, v0, duration):
+    """(35)-(36) with no drive or brake torque: free-rolling equivalent wheel.
+
+    Extra state: energy dissipated by road loads, to check the balance.
+    """
+    fz = V.normal_load(v)
+
+    def rhs(_, y):
+        vx, ww, _e = y
+        k = T.regularized_slip(vx, ww, v.wheel_radius, t.slip_speed_floor)
+        fx = T.longitudinal_force(t, k, fz)
+        rx = T.rolling_resistance(t, vx, fz)
+        fa = V.aero_drag(v, vx)
+        dvx = (fx - rx - V.grade_force(v) - fa) / v.mass           # (35)
+        dww = -v.wheel_radius * fx / v.wheel_inertia               # (36), R_x applied once
+        return dvx, dww, (rx + fa) * vx
+
+    y0 = (v0, v0 / v.wheel_radius, 0.0)
+    sol = solve_ivp(rhs, (0.0, duration), y0, method='Radau', rtol=1e-8,
+                    atol=[1e-8, 1e-8, 1e-6], dense_output=True)
+    assert sol.success
+    return sol
+
+
+def _kinetic(v, vx, ww):
+    return 0.5 * v.mass * vx ** 2 + 0.5 * v.wheel_inertia * ww ** 2
+
+
+@pytest.mark.parametrize('v0', [25.0, -5.0], ids=['forward', 'reverse'])
+def test_coast_down_road_loads_oppose_motion(v, t, v0):
+    sol = _coast(v, t, v0, 10.0)
+    tt = np.linspace(0.0, 10.0, 1001)
+    vx, ww, e = sol.sol(tt)
+    speed = np.abs(vx)
+    assert np.all(np.diff(speed) < 0)                      # slows down in both directions
+    assert np.all(np.sign(vx) == np.sign(v0))              # never reverses on a level road
+    # hand check of the deceleration once the tyre slip has settled (a few ms):
+    # rolling + aero over the mass plus the wheel's equivalent mass
+    m_eff = v.mass + v.wheel_inertia / v.wheel_radius ** 2
+    fz = V.normal_load(v)
+    a_hand = -(T.rolling_resistance(t, vx[10], fz) + V.aero_drag(v, vx[10])) / m_eff
+    a_num = (vx[11] - vx[9]) / (tt[11] - tt[9])
+    assert a_num == pytest.approx(a_hand, rel=2e-3)
+    # energy: kinetic loss = road-load work + tyre slip loss (small, >= 0)
+    loss = _kinetic(v, vx[0], ww[0]) - _kinetic(v, vx[-1], ww[-1])
+    assert loss >= e[-1] - 1e-6
+    assert loss == pytest.approx(e[-1], rel=1e-3)
+    # the free wheel follows the road: slip stays tiny
+    k = [T.regularized_slip(a, b, v.wheel_radius, t.slip_speed_floor) for a, b in zip(vx, ww)]
+    assert max(abs(x) for x in k) < 1e-3
+
+
+def test_standstill_does_not_drift(v, t):
+    sol = _coast(v, t, 0.0, 5.0)
+    assert np.max(np.abs(sol.y[0])) == 0.0
+    assert np.max(np.abs(sol.y[1])) == 0.0
