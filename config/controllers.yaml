@@ -27,9 +27,9 @@ cvt_controller:
     secondary_radius_lower_bound_m: 0.03723   # assumed, because paper X only says "above the minimum radius": R_min + 1 mm (parameters.md 6.1)
     secondary_radius_upper_bound_m: 0.08225   # assumed, because paper X only says "below the maximum radius": R_max - 1 mm (parameters.md 6.1)
     primary_pressure_lower_bound_pa: 500000.0     # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
-    primary_pressure_upper_bound_pa: 5000000.0    # assumed, because the paper gives no value: 5 MPa, at most the relief setting (parameters.md 6.1, 7.3)
+    primary_pressure_upper_bound_pa: 6000000.0    # assumed, because the paper gives no value: 6 MPa, below the 6.5 MPa relief setting (config/plant/hydraulics.yaml)
     secondary_pressure_lower_bound_pa: 500000.0   # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
-    secondary_pressure_upper_bound_pa: 5000000.0  # assumed, because the paper gives no value: 5 MPa, at most the relief setting (parameters.md 6.1, 7.3)
+    secondary_pressure_upper_bound_pa: 6000000.0  # assumed, because the paper gives no value: 6 MPa, below the 6.5 MPa relief setting (config/plant/hydraulics.yaml)
     low_ratio_end_stop_exemption: true        # assumed, because 0.4352 is the variator end stop (R_p = R_min, R_s = R_max) which lies outside the 1 mm safety bounds: while r_d = 0.4352 the primary lower and secondary upper radius bounds are not applied, else eqs. (40b)/(42a) would hold the CVT off its own LOW target
 
 tcc_controller:

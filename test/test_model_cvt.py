@@ -74,15 +74,30 @@ def test_slip_is_finite_at_standstill():
     assert abs(C.belt_slip(P, 1.0, 0.0, r_p, r_s)) <= 1.0
 
 
-def test_kappa_reading_of_eq_29_at_reference_points():
-    # Corrected form (see cvt.py): kappa(0.4352, 0) = 0.46, ~1 at the centre r_g = 0.934.
-    assert C.equilibrium_force_ratio(P, 0.4352, 0.0) == pytest.approx(0.46, abs=0.01)
-    assert C.equilibrium_force_ratio(P, 0.934, 0.0) == pytest.approx(1.0064, abs=1e-3)
-    # Monotonic in r_g over the paper's ratio steps up to 1.215 at 0.5 MPa.
-    ks = [C.equilibrium_force_ratio(P, r, 5e5) for r in (0.4352, 0.67, 0.93, 1.215)]
+def test_kappa_is_eq_29_as_printed_and_table_3_start_is_its_equilibrium():
+    # As printed (Table 1 coefficients), at the paper's start pressure 3.0 MPa (2.9 gauge).
+    def printed(r, p):
+        a = 1.325 - 5.953e-7 * p + 8.05e-14 * p * p
+        b = -2.495e-13 * p * p + 2.563e-6 * p + 7.171
+        d = -0.1608 + 2.089e-7 * p - 2.41e-13 * p * p
+        return (a / (1 + math.exp(-b * (r - 0.934 + 2.02e-8 * p))) + d * (r * -0.934 + 2.02e-8 * p)
+                - a / 2 + 1.0064 - 2e-8 * p)
+    for r in (0.4352, 0.93, 1.6639):
+        for p in (1e6, 2.9e6):
+            assert C.equilibrium_force_ratio(P, r, p) == pytest.approx(printed(r, p), rel=1e-12)
+    # Table 3 at rest: F_p / F_s equals kappa, so (26) does not shift (the reason for the reading).
+    r_p, r_s, _ = C.radii_from_ratio(P, 0.4352, LEN)
+    f_p, f_s = C.clamping_forces(P, 2.64e6 - 1e5, 3.0e6 - 1e5, 0.0, 0.0, C.sheave_position(P, r_s))
+    kappa = C.equilibrium_force_ratio(P, 0.4352, 2.9e6)
+    assert f_p / f_s == pytest.approx(kappa, rel=0.02)
+    # The centred reading turns non-physical (kappa < 0) at the top ratio at this pressure.
+    assert C.equilibrium_force_ratio_centred(P, 1.6639, 2.9e6) < 0
+    assert C.equilibrium_force_ratio(P, 1.6639, 2.9e6) > 1
+    # kappa grows with the ratio at a fixed pressure, and with the pressure at a fixed ratio.
+    ks = [C.equilibrium_force_ratio(P, r, 2e6) for r in (0.4352, 0.67, 0.93, 1.215, 1.6639)]
     assert all(a < b for a, b in zip(ks, ks[1:]))
-    # Clamped beyond the fit's pressure range.
-    assert C.equilibrium_force_ratio(P, 0.9, 3e6) == C.equilibrium_force_ratio(P, 0.9, 1e6)
+    kp = [C.equilibrium_force_ratio(P, 0.93, p) for p in (1e6, 2e6, 3e6, 4e6)]
+    assert all(a < b for a, b in zip(kp, kp[1:]))
 
 
 def test_cmm_ratio_rate_sign_zero_at_equilibrium_and_no_shift_at_rest():

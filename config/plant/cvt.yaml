@@ -6,8 +6,8 @@ cvt:
   min_radius: {value: 0.03623, unit: m, source: "paper Table 3: R_p(0) = 36.23 mm at LOW"}
   low_ratio: {value: 0.4352, unit: '-', source: "paper Table 3 and eq. (39): r_g(0) = 0.4352 (= LOW)"}
   centre_distance: {value: 0.155, unit: m, source: "assumed, typical 0.15-0.17 m (parameters.md §6.1)"}
-  primary_piston_area: {value: 6.0e-3, unit: m^2, source: "assumed, sized so that the Table 3 start pressures hold LOW (F_p/F_s < kappa(0.4352)) and 6 MPa reaches the top ratio"}
-  secondary_piston_area: {value: 8.5e-3, unit: m^2, source: "assumed, 25-45 kN at 3-5 MPa (parameters.md §6.2)"}
+  primary_piston_area: {value: 1.93e-2, unit: m^2, source: "derived: the Table 3 start state (r_g = 0.4352, 2.64 / 3.0 MPa, at rest) is the CMM equilibrium F_p/F_s = kappa(0.4352, 2.9 MPa) = 1.36 of eq. (29) as printed; A_p/A_s = 1.6 as in production double-piston primaries (parameters.md §6.2)"}
+  secondary_piston_area: {value: 1.2e-2, unit: m^2, source: "assumed: 36 kN at the Table 3 secondary pressure, a belt torque capacity of ~260 N m at LOW, above the converter's stall torque"}
   primary_centrifugal: {value: 1.4e-2, unit: N s^2, source: "derived: rho pi R_cyl^4 / 4 (parameters.md §6.2)"}
   secondary_centrifugal: {value: 5.0e-3, unit: N s^2, source: "assumed (parameters.md §6.2)"}
   spring_preload: {value: 800.0, unit: N, source: "assumed (parameters.md §6.2)"}
@@ -33,9 +33,9 @@ cvt:
   kappa_d3: {value: -2.41e-13, unit: 1/Pa^2, source: "paper Table 1"}
   kappa_e1: {value: 1.0064, unit: '-', source: "paper Table 1"}
   kappa_e2: {value: -2.0e-8, unit: 1/Pa, source: "paper Table 1"}
-  kappa_pressure_max: {value: 1.0e6, unit: Pa, source: "derived: the fit turns over past ~1-1.5 MPa, so it was made below (parameters.md §0)"}
-  kappa_min: {value: 0.4, unit: '-', source: "assumed clamp (parameters.md §0)"}
-  kappa_max: {value: 2.0, unit: '-', source: "assumed clamp (parameters.md §0)"}
+  kappa_pressure_max: {value: 6.5e6, unit: Pa, source: "assumed: the relief pressure, the highest secondary pressure the hydraulics can make"}
+  kappa_min: {value: 0.3, unit: '-', source: "assumed clamp, below every value of (29) over 0-6.5 MPa and the ratio range"}
+  kappa_max: {value: 8.0, unit: '-', source: "assumed clamp, above every value of (29) over 0-6.5 MPa and the ratio range"}
   cmm_delta0: {value: 1.0e-3, unit: rad, source: "assumed, Sattler-type groove-angle variation (parameters.md §6.3)"}
   cmm_delta1: {value: 1.0e-7, unit: rad/N, source: "assumed (parameters.md §6.3); calibrate a full upshift to 1-3 s"}
   cmm_f1: {value: 1.0, unit: '-', source: "assumed (parameters.md §6.3)"}

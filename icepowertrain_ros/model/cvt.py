@@ -19,9 +19,15 @@ Decisions on printed equations (reference/parameters.md §14), recorded here:
 - (28): the slip v_cvt is in percent (only then is mu_max ~ 0.097). The fit turns
   down past its peak (3.48 %) and crosses zero at 31.7 %, which would let a
   macro-slipping belt carry no torque; past the peak mu is held at its peak.
-- (29): the D-bracket prints (r_g C1 + C2 P); the fit is logistic + linear about
-  the centre r_g + C1 + C2 P, so we use that, evaluate it at min(P_s, the fit's
-  pressure range) and clamp kappa (the fit extrapolates badly past ~1.5 MPa).
+- (29) is used as printed. Its D-bracket (r_g C1 + C2 P) looks like a typo for
+  the logistic centre r_g + C1 + C2 P (reference/parameters.md §0), but at the
+  paper's own operating pressures (Table 3: P_s = 3.0 MPa) the centred reading
+  turns negative towards the top ratio (kappa(1.66, 2.9 MPa) = -0.3), while the
+  printed form stays physical (3.4) and makes the Table 3 start state
+  (r_g = 0.4352, P_p = 2.64 MPa, at rest) an equilibrium of (26) with a
+  production-like area ratio A_p/A_s = 1.6 (kappa = 1.36). So the printed form
+  is taken to be what the paper computed with. P_s is clamped to the range the
+  hydraulics can reach, kappa to a band around the fit's values.
 - The slip ratio v = 1 - r_s/r_g = (w_p R_p - w_s R_s)/(w_p R_p) is 0/0 at
   standstill; we divide by max(|w_p R_p|, |w_s R_s|, v_ref), equal to the
   paper's definition whenever the belt runs faster than v_ref.
@@ -187,25 +193,33 @@ def traction_coefficient(c, slip_percent, peak_slip):
 
 @njit
 def equilibrium_force_ratio(c, r_g, p_s_gauge):
-    """kappa_cvt = F_DR,eq / F_DN,eq of eq. (29), read as in the module note."""
+    """kappa_cvt = F_DR,eq / F_DN,eq of eq. (29) as printed, P_s the secondary gauge pressure.
+
+    Evaluated at P_s clamped to [0, kappa_pressure_max] and clamped to
+    [kappa_min, kappa_max] (see the module note on (29)).
+    """
     p = min(max(p_s_gauge, 0.0), c.kappa_pressure_max)
+    amp = c.kappa_a1 + c.kappa_a2 * p + c.kappa_a3 * p * p
+    slope = c.kappa_b3 * p * p + c.kappa_b2 * p + c.kappa_b1
+    lin = c.kappa_d1 + c.kappa_d2 * p + c.kappa_d3 * p * p
+    k = (amp / (1.0 + math.exp(-slope * (r_g + c.kappa_c1 + c.kappa_c2 * p)))
+         + lin * (r_g * c.kappa_c1 + c.kappa_c2 * p) - 0.5 * amp
+         + c.kappa_e1 + c.kappa_e2 * p)
+    return min(max(k, c.kappa_min), c.kappa_max)
+
+
+def equilibrium_force_ratio_centred(c, r_g, p_s_gauge):
+    """The alternative reading of (29) with the D-bracket r_g + C1 + C2 P, for comparison.
+
+    Not used by the model (see the module note); kept so that a test can show
+    why: the Table 3 start state is far from its equilibrium.
+    """
+    p = p_s_gauge
     amp = c.kappa_a1 + c.kappa_a2 * p + c.kappa_a3 * p * p
     slope = c.kappa_b3 * p * p + c.kappa_b2 * p + c.kappa_b1
     z = r_g + c.kappa_c1 + c.kappa_c2 * p
     lin = c.kappa_d1 + c.kappa_d2 * p + c.kappa_d3 * p * p
-    k = amp / (1.0 + math.exp(-slope * z)) + lin * z - 0.5 * amp + c.kappa_e1 + c.kappa_e2 * p
-    return min(max(k, c.kappa_min), c.kappa_max)
-
-
-def equilibrium_force_ratio_as_printed(c, r_g, p_s_gauge):
-    """Eq. (29) exactly as printed (D-bracket r_g C1 + C2 P), for comparison only."""
-    p = p_s_gauge
-    amp = c.kappa_a1 + c.kappa_a2 * p + c.kappa_a3 * p * p
-    slope = c.kappa_b3 * p * p + c.kappa_b2 * p + c.kappa_b1
-    lin = c.kappa_d1 + c.kappa_d2 * p + c.kappa_d3 * p * p
-    return (amp / (1.0 + math.exp(-slope * (r_g + c.kappa_c1 + c.kappa_c2 * p)))
-            + lin * (r_g * c.kappa_c1 + c.kappa_c2 * p) - 0.5 * amp
-            + c.kappa_e1 + c.kappa_e2 * p)
+    return amp / (1.0 + math.exp(-slope * z)) + lin * z - 0.5 * amp + c.kappa_e1 + c.kappa_e2 * p
 
 
 @njit

@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>icepowertrain_ros</name>
+  <version>0.1.0</version>
+  <description>
+    ROS 2 node graph simulating a by-wire car with an electronically actuated
+    ICE powertrain (SI engine, lock-up torque converter, double-pinion
+    planetary D/N/R set, push-belt CVT) driven by actuator voltages.
+  </description>
+  <maintainer email="maintainers@icepowertrain.dev">icepowertrain maintainers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>icepowertrain_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>
