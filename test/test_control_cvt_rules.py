@@ -342,7 +342,7 @@ def test_end_stop_exemption_keeps_the_low_ratio_quiet(params):
     assert dataclasses.astuple(out) == (0.0, 0.0, 0.0, 0.0)
     assert c.status.end_stop_exemption
     # Pressure bounds still act at the end stop.
-    out = c.step(2.7, make_obs(primary_cylinder_pressure_pa=5.5 * MPA,
+    out = c.step(2.7, make_obs(primary_cylinder_pressure_pa=6.5 * MPA,
                                secondary_cylinder_pressure_pa=0.3 * MPA), GearMode.NEUTRAL)
     assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 10.0)
     # Without the exemption the printed bounds push the CVT off its LOW target.

@@ -50,6 +50,8 @@ NEWTON_MAXITER = 6
 MIN_FACTOR = 0.2
 MAX_FACTOR = 10.0
 EPS = 2.220446049250313e-16
+# Below this step [s] a failing Newton iteration is checked for a switch just ahead.
+PREDICTOR_EVENT_STEP = 1e-7
 
 # Return status of integrate().
 ST_DONE, ST_EVENT, ST_FAILED_STEP, ST_FAILED_NAN = 0, 1, -1, -2
@@ -327,6 +329,31 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, arme
                     current_jac = True
                     lu_valid = False
             if not converged:
+                if h_abs < PREDICTOR_EVENT_STEP:
+                    # Newton keeps failing at tiny steps: a switching function is about
+                    # to cross zero where the right-hand side jumps (a friction sign), so
+                    # no step straddling it converges and accepted steps would only creep
+                    # towards it. Locate the crossing on the explicit predictor y + s f
+                    # (its error O(h^2 f') is negligible at this h) and stop there.
+                    y_pred = y + h * f
+                    PL.switching(y_pred, u, modes, P, consts, bounds, gbuf)
+                    theta = 2.0
+                    for k in range(n_sw):
+                        if armed[k] and ((g_old[k] > 0.0 and gbuf[k] <= 0.0)
+                                         or (g_old[k] < 0.0 and gbuf[k] >= 0.0)):
+                            th = g_old[k] / (g_old[k] - gbuf[k])
+                            if th < theta:
+                                theta = th
+                                ev = k
+                    if ev >= 0:
+                        t_ev = t + theta * h
+                        y_ev = y + (theta * h) * f
+                        while i_sample < n_samples and sample_times[i_sample] <= t_ev + 1e-12:
+                            samples[ns] = y_ev
+                            ns += 1
+                            i_sample += 1
+                        stats[0] += nfev[0]
+                        return ST_EVENT, t_ev, y_ev, ev, h_abs, ns
                 h_abs *= 0.5
                 lu_valid = False
                 continue

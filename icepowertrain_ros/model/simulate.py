@@ -40,6 +40,7 @@ SWITCH_NAMES = (('tcc', 'forward_clutch', 'reverse_clutch', 'stator', 'wheel')
                 + tuple(f'secondary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS)))
 
 LOCK_SPEED_TOL = 1e-6     # [rad/s] slip below which a just-located zero may stick
+SLIP_NUDGE = 1e-9         # [rad/s] side of zero a slip restarts on when it cannot stick
 REARM_WINDOW = 1e-3       # [s] a switching function found at zero is ignored this long
 MAX_EVENTS_PER_INTERVAL = 500
 
@@ -238,6 +239,13 @@ class PlantModel:
                     x[a] = target
                     changed = True
                     break
+                if cap_i >= 0:
+                    # It cannot stick: it slips on in the direction the missing torque
+                    # drives it (the body falls behind when it would need a push), so
+                    # start the slip on that side of zero; friction then has the right
+                    # sign from the first instant and the zero crossing is armed again.
+                    sign = 1.0 if lt[lam_i] > 0.0 else -1.0
+                    x[a] = target - sign * SLIP_NUDGE
             if not changed:
                 break
             changed_any = True
