@@ -64,7 +64,7 @@ def test_throttle_flow_reverses_above_ambient_pressure():
 
 
 def test_indicated_torque_is_proportional_to_manifold_pressure_and_finite_at_start():
-    t1, _, _ = E.engine_torques(ENG, 5e4, 0.01)
+    t1, _, _ = E.engine_torques(ENG, 5e4, 300.0)
     t2, _, _ = E.engine_torques(ENG, 1e5, 300.0)
     assert t2 == pytest.approx(2 * t1, rel=1e-6)
     # 1.5 L, eta_i 0.33: about 110-120 N m indicated at ambient pressure.
@@ -103,3 +103,10 @@ def test_engine_alone_idles_plausibly_at_the_idle_throttle():
     # ...and stays there: the last second moves by less than 0.5 %.
     w_prev = np.interp(19.0, sol.t, sol.y[1])
     assert abs(w_end - w_prev) < 5e-3 * w_end
+
+
+def test_no_combustion_torque_at_standstill():
+    t_ind, loss, net = E.engine_torques(ENG, 1e5, 0.0)
+    assert t_ind == 0.0 and net == 0.0
+    # ...but the paper's starter kick (Table 3: 0.01 rad/s) gives a net positive torque.
+    assert E.engine_torques(ENG, 1.1e5, 0.01)[2] > 0.0

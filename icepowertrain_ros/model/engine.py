@@ -56,6 +56,7 @@ class EngineParams(ParamGroup):
     friction_smoothing_speed: float = param('rad/s', 1e-3, 50.0, 'tanh scale of friction sign')
     rev_limit: float = param('rad/s', 200.0, 1500.0, 'fuel cut speed')
     rev_limit_band: float = param('rad/s', 1.0, 200.0, 'width of the smooth fuel cut')
+    firing_speed: float = param('rad/s', 1e-3, 50.0, 'speed over which combustion torque fades in')
 
 
 @njit
@@ -104,7 +105,10 @@ def engine_torques(e, p_m, w_e):
     # Smooth fuel cut over rev_limit_band above the rev limit.
     x = (w_e - e.rev_limit) / e.rev_limit_band
     cut = 0.5 * (1.0 - math.tanh(x))
-    t_ind = k_ind * max(p_m, 0.0) * cut
+    # Nothing fires at standstill: the cancellation of w_e above holds only
+    # while the engine turns, so the torque fades in over the firing speed.
+    firing = math.tanh(max(w_e, 0.0) / e.firing_speed)
+    t_ind = k_ind * max(p_m, 0.0) * cut * firing
     fmep = e.fmep_constant + e.fmep_linear * abs(w_e) + e.fmep_quadratic * w_e * w_e
     pmep = e.exhaust_pressure_ratio * e.ambient_pressure - p_m
     # Friction and pumping oppose rotation: tanh keeps them continuous at w_e = 0.

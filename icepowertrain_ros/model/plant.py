@@ -416,6 +416,10 @@ def outputs(x, u, modes, P, consts):
 N_LOCKABLE = 5
 N_DCV_BOUNDS = 8
 N_SWITCH = N_LOCKABLE + 2 * N_DCV_BOUNDS
+# A stuck element breaks away at 2 % above the capacity at which it sticks: the
+# hysteresis of static friction. Without it a load that hovers at the capacity
+# makes the element stick and break within nanoseconds, for ever (Zeno).
+BREAKAWAY_FACTOR = 1.02
 
 
 @njit
@@ -432,15 +436,15 @@ def switching(x, u, modes, P, consts, bounds, g):
     lam = np.empty(N_LAM)
     evaluate(x, u, modes, P, consts, dx, y, lam)
     if modes[L.M_TCC]:
-        g[0] = lam[CAP_TCC] - abs(lam[LAM_TCC])
+        g[0] = lam[CAP_TCC] * BREAKAWAY_FACTOR - abs(lam[LAM_TCC])
     else:
         g[0] = x[L.W_E] - x[L.W_TCC]
     if modes[L.M_FC]:
-        g[1] = lam[CAP_FC] - abs(lam[LAM_FC])
+        g[1] = lam[CAP_FC] * BREAKAWAY_FACTOR - abs(lam[LAM_FC])
     else:
         g[1] = x[L.W_RG] - x[L.W_FC]
     if modes[L.M_RC]:
-        g[2] = lam[CAP_RC] - abs(lam[LAM_RC])
+        g[2] = lam[CAP_RC] * BREAKAWAY_FACTOR - abs(lam[LAM_RC])
     else:
         g[2] = x[L.W_RG] - x[L.W_RC]
     if modes[L.M_STATOR]:
@@ -448,7 +452,7 @@ def switching(x, u, modes, P, consts, bounds, g):
     else:
         g[3] = x[L.W_S]
     if modes[L.M_WHEEL]:
-        g[4] = lam[CAP_WHEEL] - abs(lam[LAM_WHEEL])
+        g[4] = lam[CAP_WHEEL] * BREAKAWAY_FACTOR - abs(lam[LAM_WHEEL])
     else:
         g[4] = x[L.W_SCVT]
     for j in range(N_DCV_BOUNDS):

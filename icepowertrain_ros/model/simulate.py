@@ -204,7 +204,7 @@ class PlantModel:
                                     (L.M_FC, PL.LAM_FC, PL.CAP_FC),
                                     (L.M_RC, PL.LAM_RC, PL.CAP_RC),
                                     (L.M_WHEEL, PL.LAM_WHEEL, PL.CAP_WHEEL)):
-                if modes[k] and abs(lam[lam_i]) > lam[cap_i]:
+                if modes[k] and abs(lam[lam_i]) > lam[cap_i] * PL.BREAKAWAY_FACTOR:
                     modes[k] = 0
                     changed = True
             if modes[L.M_STATOR] and lam[PL.LAM_STATOR] < 0.0:
