@@ -22,6 +22,9 @@ from icepowertrain_ros import __version__
 SUBCOMMANDS = {
     'info': ('icepowertrain_ros.cli_info',
              'show versions, message types and the environment'),
+    'sim': ('icepowertrain_ros.cli_sim', 'run a case study offline, record a bag, plot it'),
+    'plot': ('icepowertrain_ros.cli_plot', "render the paper's figures from a recorded run"),
+    'bench': ('icepowertrain_ros.cli_bench', 'measure speed: real-time factor of the plant'),
 }
 """``{name: (module, help)}`` of every subcommand."""
 

@@ -110,3 +110,12 @@ def test_no_combustion_torque_at_standstill():
     assert t_ind == 0.0 and net == 0.0
     # ...but the paper's starter kick (Table 3: 0.01 rad/s) gives a net positive torque.
     assert E.engine_torques(ENG, 1.1e5, 0.01)[2] > 0.0
+
+
+def test_a_kick_starts_the_engine_but_noise_does_not():
+    j = ENG.crank_inertia
+    for w0, starts in ((0.01, True), (1e-9, False)):
+        def rhs(t, y):
+            return [E.engine_torques(ENG, ENG.ambient_pressure, y[0])[2] / j]
+        sol = solve_ivp(rhs, (0, 0.5), [w0], method='Radau', rtol=1e-8, atol=1e-14)
+        assert (sol.y[0, -1] > 10.0) == starts

@@ -22,4 +22,4 @@ engine:
   friction_smoothing_speed: {value: 1.0, unit: rad/s, source: "assumed: tanh width so friction is continuous through w_e = 0"}
   rev_limit: {value: 650.0, unit: rad/s, source: "assumed, ~6200 rpm fuel cut (parameters.md §1.1 w_max)"}
   rev_limit_band: {value: 20.0, unit: rad/s, source: "assumed, smooth fuel cut"}
-  firing_speed: {value: 1.0, unit: rad/s, source: "assumed: an engine at rest makes no torque; the Table 3 kick of 0.01 rad/s still starts it within ~0.1 s"}
+  firing_speed: {value: 0.1, unit: rad/s, source: "assumed: an engine at rest makes no torque and numerical noise cannot start it, while the Table 3 kick of 0.01 rad/s still does"}

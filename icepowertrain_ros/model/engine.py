@@ -106,8 +106,12 @@ def engine_torques(e, p_m, w_e):
     x = (w_e - e.rev_limit) / e.rev_limit_band
     cut = 0.5 * (1.0 - math.tanh(x))
     # Nothing fires at standstill: the cancellation of w_e above holds only
-    # while the engine turns, so the torque fades in over the firing speed.
-    firing = math.tanh(max(w_e, 0.0) / e.firing_speed)
+    # while the engine turns, so the torque fades in (smoothstep, quadratic at
+    # 0) over the firing speed. Friction then wins below ~1e-3 rad/s: an engine
+    # at rest stays at rest, while the starter's kick of Table 3 (0.01 rad/s)
+    # still starts it, as in the paper.
+    xf = min(max(w_e / e.firing_speed, 0.0), 1.0)
+    firing = xf * xf * (3.0 - 2.0 * xf)
     t_ind = k_ind * max(p_m, 0.0) * cut * firing
     fmep = e.fmep_constant + e.fmep_linear * abs(w_e) + e.fmep_quadratic * w_e * w_e
     pmep = e.exhaust_pressure_ratio * e.ambient_pressure - p_m

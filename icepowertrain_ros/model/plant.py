@@ -423,10 +423,21 @@ BREAKAWAY_FACTOR = 1.02
 
 
 @njit
+def _slip_switch(slip, capacity):
+    """Slip as the switching function, or 1 while the element has no normal force.
+
+    Without a normal force the element transmits nothing on either side of zero
+    slip, so a zero crossing changes nothing and would only be noise to locate
+    (two bodies at rest sit exactly on it).
+    """
+    return slip if capacity > 0.0 else 1.0
+
+
+@njit
 def switching(x, u, modes, P, consts, bounds, g):
     """Fill g with the switching functions.
 
-    A slipping element: its slip speed (zero = may stick). A stuck element:
+    A slipping element: its slip speed (zero = may stick; see _slip_switch). A stuck element:
     its static capacity minus the torque it must transmit (zero = breaks
     away). Stator: its speed while free, its reaction while held (the one-way
     clutch can only push). DCV: spool position minus each mode boundary.
@@ -438,15 +449,15 @@ def switching(x, u, modes, P, consts, bounds, g):
     if modes[L.M_TCC]:
         g[0] = lam[CAP_TCC] * BREAKAWAY_FACTOR - abs(lam[LAM_TCC])
     else:
-        g[0] = x[L.W_E] - x[L.W_TCC]
+        g[0] = _slip_switch(x[L.W_E] - x[L.W_TCC], lam[CAP_TCC])
     if modes[L.M_FC]:
         g[1] = lam[CAP_FC] * BREAKAWAY_FACTOR - abs(lam[LAM_FC])
     else:
-        g[1] = x[L.W_RG] - x[L.W_FC]
+        g[1] = _slip_switch(x[L.W_RG] - x[L.W_FC], lam[CAP_FC])
     if modes[L.M_RC]:
         g[2] = lam[CAP_RC] * BREAKAWAY_FACTOR - abs(lam[LAM_RC])
     else:
-        g[2] = x[L.W_RG] - x[L.W_RC]
+        g[2] = _slip_switch(x[L.W_RG] - x[L.W_RC], lam[CAP_RC])
     if modes[L.M_STATOR]:
         g[3] = lam[LAM_STATOR]
     else:
@@ -454,7 +465,7 @@ def switching(x, u, modes, P, consts, bounds, g):
     if modes[L.M_WHEEL]:
         g[4] = lam[CAP_WHEEL] * BREAKAWAY_FACTOR - abs(lam[LAM_WHEEL])
     else:
-        g[4] = x[L.W_SCVT]
+        g[4] = _slip_switch(x[L.W_SCVT], lam[CAP_WHEEL])
     for j in range(N_DCV_BOUNDS):
         g[N_LOCKABLE + j] = x[L.S_DCVP] - bounds[j]
         g[N_LOCKABLE + N_DCV_BOUNDS + j] = x[L.S_DCVS] - bounds[j]

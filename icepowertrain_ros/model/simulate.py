@@ -239,7 +239,7 @@ class PlantModel:
                     x[a] = target
                     changed = True
                     break
-                if cap_i >= 0:
+                if cap_i >= 0 and lt[cap_i] > 0.0:
                     # It cannot stick: it slips on in the direction the missing torque
                     # drives it (the body falls behind when it would need a push), so
                     # start the slip on that side of zero; friction then has the right

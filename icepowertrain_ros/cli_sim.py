@@ -1,0 +1,145 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""``icepowertrain sim SCENARIO``: run a case study offline, record a bag, plot it.
+
+Writes ``runs/<scenario>-<UTC timestamp>/bag/`` (rosbag2, MCAP storage; see
+:mod:`icepowertrain_ros.io.runlog`) and ``.../figures/*.png``, and prints a
+short summary. The bag is written tick by tick and closed in any case, so a
+run ended by the solver or by Ctrl-C leaves a readable bag of what was done.
+
+Exit status: 0 done; 1 the plant's solver (or an input) failed, the bag up to
+then is kept; 2 a usage error (unknown scenario, bad option); 130 interrupted.
+"""
+import datetime
+from pathlib import Path
+import sys
+import time
+
+_PROG = 'icepowertrain sim'
+
+
+def _known():
+    try:
+        from icepowertrain_ros.control.scenario import known_scenarios
+        return sorted(known_scenarios())
+    except Exception:  # noqa: BLE001 - only for the help text
+        return ['traffic', 'stop_and_go', 'reverse']
+
+
+def add_arguments(parser):
+    """Add the options of ``icepowertrain sim``."""
+    known = _known()
+    parser.add_argument('scenario', metavar='SCENARIO',
+                        help=f'case study: {", ".join(known)} (or a scenario .yaml path)')
+    parser.add_argument('--duration', type=float, default=None, metavar='S',
+                        help="simulated time [s] (default: the scenario's duration)")
+    parser.add_argument('--out', default=None, metavar='DIR',
+                        help='run folder to write (default: runs/<scenario>-<UTC timestamp>); '
+                             'must not hold a bag already')
+    parser.add_argument('--sample-dt', type=float, default=0.01, metavar='S',
+                        help='step of the recorded plant state [s], dividing 0.1 '
+                             '(default 0.01; 0 = at the 10 Hz ticks only)')
+    parser.add_argument('--no-plots', action='store_true', help='do not render the figures')
+
+
+def _fail(message, code):
+    print(f'{_PROG}: {message}', file=sys.stderr)
+    return code
+
+
+def _default_out(name):
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y%m%dT%H%M%SZ')
+    base = Path('runs') / f'{name}-{stamp}'
+    out, n = base, 1
+    while out.exists():
+        n += 1
+        out = base.with_name(f'{base.name}-{n}')
+    return out
+
+
+def _progress(t, duration, wall0):
+    if sys.stderr.isatty():
+        wall = time.perf_counter() - wall0
+        print(f'\r{_PROG}: t = {t:7.1f} / {duration:.1f} s  ({t / wall if wall else 0:.2f}x '
+              'real time)', end='', file=sys.stderr, flush=True)
+
+
+def run(args):
+    """Run the scenario; return the exit status (see module doc)."""
+    from icepowertrain_ros.control.scenario import ScenarioError, load_scenario
+
+    try:
+        scenario = load_scenario(args.scenario)
+    except ScenarioError as exc:   # unknown name, missing file or a bad table: one line
+        return _fail(' '.join(str(exc).split()), 2)
+    if args.duration is not None and not args.duration > 0:
+        return _fail(f'--duration must be positive, got {args.duration:g}', 2)
+    from icepowertrain_ros.runner.offline import check_sample_dt
+    try:
+        sample_dt = check_sample_dt(args.sample_dt)
+    except ValueError as exc:
+        return _fail(f'--sample-dt: {exc}', 2)
+    out = Path(args.out) if args.out else _default_out(scenario.name)
+    bag_dir = out / 'bag'
+    if bag_dir.exists():
+        return _fail(f'{bag_dir} exists already; choose another --out', 2)
+
+    from icepowertrain_ros.control.closed_loop import ControllerSet
+    from icepowertrain_ros.control.params import load_controller_params
+    from icepowertrain_ros.io.runlog import BagRecorder
+    from icepowertrain_ros.model.simulate import PlantModel
+    from icepowertrain_ros.runner.offline import run_offline
+
+    controllers = ControllerSet(load_controller_params(), scenario)
+    model = PlantModel.from_config()
+    duration = scenario.duration_s if args.duration is None else args.duration
+    recorder = BagRecorder(bag_dir, scenario.name, controllers.dt_s, sample_dt, duration)
+    wall0 = time.perf_counter()
+    last = {'t': 0.0}
+
+    def on_tick(tick):
+        recorder.write_tick(tick)
+        last['t'] = tick.t + controllers.dt_s
+        if tick.k % 10 == 9:
+            _progress(last['t'], duration, wall0)
+
+    record = None
+    recorder.open()
+    try:
+        record = run_offline(duration_s=duration, model=model, controllers=controllers,
+                             sample_dt=sample_dt, on_tick=on_tick, on_error='return')
+    except KeyboardInterrupt:
+        recorder.close(status='interrupted', wall_time_s=time.perf_counter() - wall0)
+        if sys.stderr.isatty():
+            print(file=sys.stderr)
+        return _fail(f'interrupted at t = {last["t"]:.1f} s; the bag so far is in {bag_dir}',
+                     130)
+    finally:
+        if recorder.is_open:
+            recorder.close(status=record.status if record else 'error',
+                           error=record.error if record else 'run aborted',
+                           wall_time_s=time.perf_counter() - wall0,
+                           error_time=record.error_time if record else None)
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
+
+    figures = []
+    if not args.no_plots:
+        from icepowertrain_ros.io.plots import render_all
+        figures = render_all(record, out / 'figures')
+    wall = record.wall_time_s or (time.perf_counter() - wall0)
+    sim_t = record.end_time
+    rtf = sim_t / wall if wall > 0 else float('inf')
+    changed = sum(1 for e in record.events if e.changed_modes)
+    print(f'{scenario.name}: {sim_t:.1f} s simulated in {wall:.1f} s wall time '
+          f'(real-time factor {rtf:.2f}x), {record.n_ticks} ticks, {len(record.events)} '
+          f'switching events ({changed} mode changes)')
+    print(f'  bag:     {bag_dir}')
+    if figures:
+        print(f'  figures: {out / "figures"} ({len(figures)} PNG)')
+    if record.status != 'complete':
+        where = record.error_subsystem or 'plant'
+        t_err = record.error_time if record.error_time is not None else sim_t
+        return _fail(f'{record.status} in the {where} at t = {t_err:.6f} s ({record.error}); '
+                     f'the bag up to then is in {bag_dir}', 1)
+    return 0

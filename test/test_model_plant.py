@@ -1,0 +1,176 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""The aggregated plant: rest, idle, coasting energy, D/N/R kinematics, switching."""
+import math
+
+import numpy as np
+import pytest
+
+from icepowertrain_ros.bench.plant_drive import drive_inputs
+from icepowertrain_ros.model import layout as L
+from icepowertrain_ros.model import plant as PL
+from icepowertrain_ros.model.cvt import belt_length
+from icepowertrain_ros.model.planetary import carrier_speed, reverse_ratio
+from icepowertrain_ros.model.simulate import InputError, PlantModel, SimState
+
+
+@pytest.fixture(scope='module')
+def model():
+    return PlantModel.from_config()
+
+
+def run(model, inputs, t_end, state=None, dt=0.1, sample_dt=None):
+    """Advance with inputs(t); return (final state, list of (t, x, modes) per sample)."""
+    st = state or model.initial_state()
+    trace = [(st.t, st.x.copy(), st.modes.copy())]
+    while st.t < t_end - 1e-9:
+        st, info = model.advance(st, inputs(st.t), dt, sample_dt)
+        if sample_dt:
+            trace += list(zip(info.samples_t, info.samples_x, info.samples_modes))
+        else:
+            trace.append((st.t, st.x.copy(), st.modes.copy()))
+    return st, trace
+
+
+def test_everything_at_rest_with_no_input_stays_at_rest(model):
+    st = model.initial_state()
+    st.x[L.W_E] = 0.0
+    st.x[L.P_MAN] = model.P[PL.K_ENG].ambient_pressure
+    end, _ = run(model, lambda t: np.zeros(L.N_INPUTS), 3.0, st)
+    speeds = [L.W_E, L.W_T, L.W_S, L.W_TCC, L.W_RG, L.W_FC, L.W_RC, L.W_SCVT, L.V_X]
+    # Nothing moves beyond the solver's absolute tolerance on speeds (1e-5 rad/s):
+    # no leak feeds energy in (the engine does not start from numerical noise).
+    assert np.max(np.abs(end.x[speeds])) < 1e-6
+    assert abs(end.x[L.X_DIST]) < 1e-6
+    assert end.x[L.R_G] == pytest.approx(0.4352, abs=1e-12)
+
+
+def test_engine_idles_at_2_v_in_neutral_and_stays_there(model):
+    u = np.zeros(L.N_INPUTS)
+    u[L.U_THROTTLE] = 2.0
+    _end, trace = run(model, lambda t: u, 12.0)
+    w = np.array([x[L.W_E] for _t, x, _m in trace])
+    rpm = w[-1] * 30 / math.pi
+    assert 600 < rpm < 1100
+    assert np.ptp(w[-20:]) < 0.01 * w[-1]  # the last 2 s within 1 %
+
+
+def test_neutral_coast_loses_kinetic_energy_monotonically(model):
+    st = model.initial_state()
+    x = st.x
+    x[L.W_E] = 0.0
+    x[L.P_MAN] = model.P[PL.K_ENG].ambient_pressure
+    veh = model.P[PL.K_VEH]
+    pg = model.P[PL.K_PG]
+    v0 = 15.0
+    x[L.V_X] = v0
+    x[L.W_SCVT] = v0 / (veh.wheel_radius * veh.final_drive_ratio)
+    w_c = x[L.W_SCVT] * x[L.R_G]  # belt without slip
+    x[L.W_RG] = w_c * (pg.ring_radius - pg.sun_radius) / pg.ring_radius  # sun at rest, (8)
+    x[L.W_FC] = 0.0
+    st.h = 1e-6
+    model.resolve_modes(st, np.zeros(L.N_INPUTS))
+    _end, trace = run(model, lambda t: np.zeros(L.N_INPUTS), 5.0, st, sample_dt=0.01)
+
+    def kinetic(x):
+        m11, m12, m22 = PL.inertia_matrix(pg, model.P[PL.K_CVT].primary_inertia)
+        ke = 0.5 * veh.mass * x[L.V_X] ** 2
+        ke += 0.5 * (model.P[PL.K_CVT].secondary_inertia
+                     + veh.final_drive_ratio ** 2 * veh.wheel_inertia) * x[L.W_SCVT] ** 2
+        ws, wr = x[L.W_T], x[L.W_RG]
+        ke += 0.5 * (m11 * ws * ws + 2 * m12 * ws * wr + m22 * wr * wr)
+        return ke
+    ke = np.array([kinetic(x) for _t, x, _m in trace[1:]])
+    assert ke[-1] < ke[0]
+    assert np.all(np.diff(ke) <= 1e-9 * ke[0])
+
+
+def test_drive_with_forward_clutch_stuck_is_direct_drive(model):
+    st, _ = run(model, drive_inputs, 45.0)
+    assert st.modes[L.M_FC] == 1
+    w_c = carrier_speed(model.P[PL.K_PG], st.x[L.W_T], st.x[L.W_RG])
+    assert st.x[L.W_RG] == pytest.approx(st.x[L.W_T], rel=1e-3)
+    assert w_c == pytest.approx(st.x[L.W_T], rel=1e-3)
+
+
+def reverse_inputs(t):
+    u = np.zeros(L.N_INPUTS)
+    u[L.U_THROTTLE] = 5.0 if t < 5.0 else 3.0
+    u[L.U_RC_IN] = 5.0 if t >= 5.0 else 0.0
+    return u
+
+
+def test_reverse_holds_the_ring_and_reverses_the_carrier(model):
+    st, _ = run(model, reverse_inputs, 10.0)
+    assert st.modes[L.M_RC] == 1
+    pg = model.P[PL.K_PG]
+    w_c = carrier_speed(pg, st.x[L.W_T], st.x[L.W_RG])
+    assert abs(st.x[L.W_RG]) < 1e-3 * abs(st.x[L.W_T])
+    assert w_c / st.x[L.W_T] == pytest.approx(-reverse_ratio(pg), rel=1e-3)
+    assert st.x[L.V_X] < -0.5  # the car backs up
+
+
+def test_planetary_speeds_are_continuous_through_neutral_to_drive(model):
+    _st, trace = run(model, drive_inputs, 9.0, sample_dt=0.001)
+    pg = model.P[PL.K_PG]
+    t = np.array([s[0] for s in trace])
+    sun = np.array([s[1][L.W_T] for s in trace])
+    ring = np.array([s[1][L.W_RG] for s in trace])
+    car = np.array([carrier_speed(pg, s[1][L.W_T], s[1][L.W_RG]) for s in trace])
+    sel = t > 4.9
+    for w in (sun, ring, car):
+        assert np.max(np.abs(np.diff(w[sel]))) < 5.0  # rad/s per ms: no jumps
+    assert any(s[2][L.M_FC] for s in trace)
+
+
+def test_switch_times_do_not_depend_on_the_tolerance(model):
+    times = []
+    for rtol in (1e-6, 1e-7):
+        m = PlantModel(model.groups, rtol=rtol)
+        st = m.initial_state()
+        t_lock = None
+        while st.t < 9.0 and t_lock is None:
+            st, info = m.advance(st, drive_inputs(st.t), 0.1)
+            for t, name, modes in info.events:
+                if name == 'forward_clutch' and modes[L.M_FC]:
+                    t_lock = t
+                    break
+        times.append(t_lock)
+    assert None not in times
+    assert abs(times[0] - times[1]) < 1e-3
+
+
+def test_belt_length_holds_and_slip_carries_the_torque_along_the_drive(model):
+    st = model.initial_state()
+    length = model.consts[PL.C_BELT_LENGTH]
+    ratios = []
+    while st.t < 110.0:
+        u = drive_inputs(st.t)
+        st, _ = model.advance(st, u, 0.1)
+        y = PL.outputs(st.x, u, st.modes, model.P, model.consts)
+        assert abs(belt_length(model.P[PL.K_CVT], y[L.Y_R_P], y[L.Y_R_S]) - length) < 1e-9
+        ratios.append(st.x[L.R_G])
+        if abs(y[L.Y_TAU_P]) > 5.0:
+            assert y[L.Y_CVT_SLIP] != 0.0
+            assert np.sign(y[L.Y_CVT_SLIP]) == np.sign(y[L.Y_TAU_P])
+    assert max(ratios) > 1.5 and min(ratios[-50:]) < 1.0  # it shifted up and down
+
+
+def test_bad_inputs_are_refused(model):
+    st = model.initial_state()
+    u = np.zeros(L.N_INPUTS)
+    u[L.U_DCVP_R] = float('nan')
+    with pytest.raises(InputError, match='primary_right_voltage_v'):
+        model.advance(st, u, 0.1)
+    u[L.U_DCVP_R] = 30.0
+    with pytest.raises(InputError, match='outside'):
+        model.advance(st, u, 0.1)
+    with pytest.raises(InputError):
+        model.advance(st, np.zeros(5), 0.1)
+
+
+def test_advance_is_a_pure_function_of_its_arguments(model):
+    st = model.initial_state()
+    a, _ = model.advance(st, drive_inputs(5.0), 0.1)
+    b, _ = model.advance(st, drive_inputs(5.0), 0.1)
+    assert np.array_equal(a.x, b.x) and isinstance(a, SimState)
