@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 from icepowertrain_ros.model import layout as L
-from icepowertrain_ros.model.simulate import PlantModel
+from icepowertrain_ros.model.simulate import PlantModel, SolverError
 
 DT = 0.1
 
@@ -62,9 +62,14 @@ def run(duration=150.0, model=None):
     model.advance(state, drive_inputs(0.0), 1e-3)     # compile / load the numba cache
     totals = {'n_rhs': 0, 'n_jac': 0, 'n_steps': 0, 'events': 0}
     n = int(round(duration / DT))
+    totals['error'] = None
     t0 = time.perf_counter()
     for k in range(n):
-        state, info = model.advance(state, drive_inputs(k * DT), DT)
+        try:
+            state, info = model.advance(state, drive_inputs(k * DT), DT)
+        except SolverError as exc:  # report the part that ran, and why it stopped
+            totals['error'] = str(exc)
+            break
         totals['n_rhs'] += info.n_rhs
         totals['n_jac'] += info.n_jac
         totals['n_steps'] += info.n_steps
@@ -87,9 +92,12 @@ def report(args):
     wall, tot, state = run(args.duration)
     if prof:
         prof.disable()
-    print(f'plant alone, scripted drive: simulated {args.duration:.1f} s in {wall:.2f} s wall: '
-          f'real-time factor {args.duration / wall:.1f}x (one core)')
-    print(f'derivative evaluations {tot["n_rhs"]} ({tot["n_rhs"] / args.duration:.0f} per '
+    sim = state.t
+    print(f'plant alone, scripted drive: simulated {sim:.1f} s in {wall:.2f} s wall: '
+          f'real-time factor {sim / wall:.1f}x (one core)')
+    if tot['error']:
+        print(f'STOPPED before {args.duration:.0f} s: {tot["error"]}')
+    print(f'derivative evaluations {tot["n_rhs"]} ({tot["n_rhs"] / max(sim, 1e-9):.0f} per '
           f'simulated s), Jacobians {tot["n_jac"]}, steps {tot["n_steps"]}, '
           f'events {tot["events"]}')
     print(f'end: v = {state.x[L.V_X]:.2f} m/s, distance {state.x[L.X_DIST]:.1f} m, '
@@ -99,4 +107,4 @@ def report(args):
         s = io.StringIO()
         pstats.Stats(prof, stream=s).sort_stats('tottime').print_stats(12)
         print(s.getvalue())
-    return 0
+    return 1 if tot['error'] else 0

@@ -7,7 +7,31 @@ second, so its pieces are written as plain scalar functions (``math`` only, no
 Python objects) that ``numba.njit`` compiles. Set ``ICEPT_NO_JIT=1`` to run the
 same code as plain Python (slow, but debuggable and independent of numba).
 """
+import hashlib
 import os
+from pathlib import Path
+import tempfile
+
+
+def _cache_dir():
+    """A numba cache folder keyed by the hash of every model source file.
+
+    numba invalidates a cached function when its own file changes, but not when
+    a function it calls (in another file) changes: a stale compiled plant would
+    run silently. Keying the whole cache on all model sources rules that out.
+    """
+    h = hashlib.sha256()
+    for f in sorted(Path(__file__).resolve().parent.glob('*.py')):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    root = Path(__file__).resolve().parents[2] / 'build'
+    if not os.access(root.parent, os.W_OK):
+        root = Path(tempfile.gettempdir())
+    return str(root / 'numba-cache' / h.hexdigest()[:16])
+
+
+if 'NUMBA_CACHE_DIR' not in os.environ:
+    os.environ['NUMBA_CACHE_DIR'] = _cache_dir()
 
 try:  # numba is a declared dependency; the fallback keeps the code debuggable
     import numba as _numba
