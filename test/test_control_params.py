@@ -29,7 +29,7 @@ def test_repo_file_loads_with_the_paper_values():
     assert p.cvt.primary_radius_lower_bound_m == pytest.approx(0.03623 + 0.001)
     assert p.cvt.secondary_radius_upper_bound_m == pytest.approx(0.08325 - 0.001)
     assert p.cvt.primary_pressure_lower_bound_pa == 0.5e6
-    assert p.cvt.secondary_pressure_upper_bound_pa == 6.0e6  # below the 6.5 MPa relief
+    assert p.cvt.secondary_pressure_upper_bound_pa == 3.0e6  # the Table 3 start pressure
     assert (p.tcc.pad_after_forward_lock_s, p.tcc.on_hold_s, p.tcc.off_hold_s) == (2.5, 5.0, 1.5)
     assert (p.tcc.lock_ratio_threshold, p.tcc.throttle_threshold_v) == (0.65, 3.5)
     assert (p.tcc.solenoid_on_voltage_v, p.sequencer.solenoid_on_voltage_v) == (5.0, 5.0)

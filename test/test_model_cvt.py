@@ -82,21 +82,25 @@ def test_kappa_is_eq_29_as_printed_and_table_3_start_is_its_equilibrium():
         d = -0.1608 + 2.089e-7 * p - 2.41e-13 * p * p
         return (a / (1 + math.exp(-b * (r - 0.934 + 2.02e-8 * p))) + d * (r * -0.934 + 2.02e-8 * p)
                 - a / 2 + 1.0064 - 2e-8 * p)
+    p_max = P.kappa_pressure_max
     for r in (0.4352, 0.93, 1.6639):
-        for p in (1e6, 2.9e6):
+        for p in (1e6, 2.0e6):
             assert C.equilibrium_force_ratio(P, r, p) == pytest.approx(printed(r, p), rel=1e-12)
-    # Table 3 at rest: F_p / F_s equals kappa, so (26) does not shift (the reason for the reading).
+        # Held at its value at the end of the fit range above it.
+        assert C.equilibrium_force_ratio(P, r, 6e6) == pytest.approx(printed(r, p_max), rel=1e-12)
+    # Table 3 at rest: F_p / F_s equals the printed (29) at the start pressure (the reason for
+    # the printed reading); with (29) held above kappa_pressure_max it is within 15 %.
     r_p, r_s, _ = C.radii_from_ratio(P, 0.4352, LEN)
     f_p, f_s = C.clamping_forces(P, 2.64e6 - 1e5, 3.0e6 - 1e5, 0.0, 0.0, C.sheave_position(P, r_s))
-    kappa = C.equilibrium_force_ratio(P, 0.4352, 2.9e6)
-    assert f_p / f_s == pytest.approx(kappa, rel=0.02)
+    assert f_p / f_s == pytest.approx(printed(0.4352, 2.9e6), rel=0.02)
+    assert f_p / f_s == pytest.approx(C.equilibrium_force_ratio(P, 0.4352, 2.9e6), rel=0.15)
     # The centred reading turns non-physical (kappa < 0) at the top ratio at this pressure.
     assert C.equilibrium_force_ratio_centred(P, 1.6639, 2.9e6) < 0
     assert C.equilibrium_force_ratio(P, 1.6639, 2.9e6) > 1
     # kappa grows with the ratio at a fixed pressure, and with the pressure at a fixed ratio.
     ks = [C.equilibrium_force_ratio(P, r, 2e6) for r in (0.4352, 0.67, 0.93, 1.215, 1.6639)]
     assert all(a < b for a, b in zip(ks, ks[1:]))
-    kp = [C.equilibrium_force_ratio(P, 0.93, p) for p in (1e6, 2e6, 3e6, 4e6)]
+    kp = [C.equilibrium_force_ratio(P, 0.93, p) for p in (0.5e6, 1e6, 1.5e6, 2e6)]
     assert all(a < b for a, b in zip(kp, kp[1:]))
 
 

@@ -206,7 +206,7 @@ def test_right_solenoid_fills_then_spool_returns_to_hold(d, h, sp):
     assert t_fill < 0.02                                      # pump port opens within ms
     out = dcv.dcv_derivatives(d, h, sp, *y, ps, pc, 0.0, 10.0)
     q_cyl, q_sup = out[7], out[8]
-    assert q_cyl > 1e-4                                       # fills the cylinder
+    assert q_cyl > 5e-6     # fills the cylinder (limited by the cylinder-line restrictor)
     assert pc < y[4] < ps                                     # valve chamber between
     assert q_sup == pytest.approx(q_cyl, rel=1e-3)            # steady: what goes in comes out
     # 0 V on both: back to the hold centre, never visiting a release mode
@@ -225,7 +225,7 @@ def test_left_solenoid_releases(d, h, sp):
     y = sol.y[:, -1]
     assert dcv.MODE_NAMES[dcv.dcv_mode(d, y[0])] in ('R1', 'R0')
     out = dcv.dcv_derivatives(d, h, sp, *y, ps, pc, 10.0, 0.0)
-    assert out[7] < -1e-4                                     # drains the cylinder
+    assert out[7] < -5e-6   # drains the cylinder (limited by the cylinder-line restrictor)
     assert abs(out[8]) < 1e-9                                 # takes nothing from the pump
     assert h.tank_pressure < y[4] < pc
 

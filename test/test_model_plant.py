@@ -144,9 +144,7 @@ def test_belt_length_holds_and_slip_carries_the_torque_along_the_drive(model):
     st = model.initial_state()
     length = model.consts[PL.C_BELT_LENGTH]
     ratios = []
-    # Up to the first downshift pulse (95 s): past it the forward clutch can chatter
-    # at its capacity limit (an open problem of issue 3/4).
-    while st.t < 94.0:
+    while st.t < 110.0:
         u = drive_inputs(st.t)
         st, _ = model.advance(st, u, 0.1)
         y = PL.outputs(st.x, u, st.modes, model.P, model.consts)
@@ -155,7 +153,8 @@ def test_belt_length_holds_and_slip_carries_the_torque_along_the_drive(model):
         if abs(y[L.Y_TAU_P]) > 5.0:
             assert y[L.Y_CVT_SLIP] != 0.0
             assert np.sign(y[L.Y_CVT_SLIP]) == np.sign(y[L.Y_TAU_P])
-    assert max(ratios) > 1.5 and min(ratios) < 0.44  # it started at LOW and shifted up
+    assert min(ratios[:50]) < 0.44 and max(ratios) > 1.5  # from LOW up to the top ratio
+    assert ratios[-1] < 0.8  # and back down
 
 
 def test_bad_inputs_are_refused(model):

@@ -33,7 +33,7 @@ cvt:
   kappa_d3: {value: -2.41e-13, unit: 1/Pa^2, source: "paper Table 1"}
   kappa_e1: {value: 1.0064, unit: '-', source: "paper Table 1"}
   kappa_e2: {value: -2.0e-8, unit: 1/Pa, source: "paper Table 1"}
-  kappa_pressure_max: {value: 6.5e6, unit: Pa, source: "assumed: the relief pressure, the highest secondary pressure the hydraulics can make"}
+  kappa_pressure_max: {value: 2.5e6, unit: Pa, source: "assumed, because (29) is a fit that extrapolates badly above ~1.5-3 MPa (reference/parameters.md 0: printed form 3-5 at 6 MPa); held at its 2.5 MPa value above, a secondary at line pressure no longer overpowers a primary at line pressure with A_p/A_s = 1.6, so the controller can reach the upper ratios below 6 MPa"}
   kappa_min: {value: 0.3, unit: '-', source: "assumed clamp, below every value of (29) over 0-6.5 MPa and the ratio range"}
   kappa_max: {value: 8.0, unit: '-', source: "assumed clamp, above every value of (29) over 0-6.5 MPa and the ratio range"}
   cmm_delta0: {value: 1.0e-3, unit: rad, source: "assumed, Sattler-type groove-angle variation (parameters.md §6.3)"}

@@ -72,3 +72,7 @@ dcv:
     value: 1.0e-12
     unit: m^2
     source: "assumed, closed-orifice leakage area (Simscape default 1e-12 m^2): reference/parameters.md 7.1"
+  cylinder_line_area:
+    value: 3.0e-7
+    unit: m^2
+    source: "assumed, because the paper drives the DCVs with 10 V / 0 V only, at 10 Hz: the line restrictor (0.6 mm diameter) limits a fully open DCV to ~1-2 L/min at 1-5 MPa, so that one 0.1 s interval moves the ratio by ~0.01 (less than the controller's 1 % arrival band, eq. 38-42); the port itself (eq. 32, 25 mm^2) would pass ~100 L/min and move the ratio by ~0.1 per interval, which the rule-based controller cannot land"

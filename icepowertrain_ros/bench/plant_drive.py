@@ -40,14 +40,14 @@ def drive_inputs(t):
         u[L.U_TCC_IN] = 5.0                           # lock-up
     elif 110.0 <= t < 112.0:
         u[L.U_TCC_OUT] = 5.0                          # release
-    # CVT: 0.3 s fill pulses on the primary (secondary released) = upshifts,
+    # CVT: 4 s fill pulses on the primary (secondary released) = upshifts,
     # then release pulses (secondary filled) = downshifts.
     for t_up in (30.0, 45.0, 60.0, 75.0):
-        if t_up <= t < t_up + 0.3:
+        if t_up <= t < t_up + 4.0:
             u[L.U_DCVP_R] = 10.0
             u[L.U_DCVS_L] = 10.0
-    for t_dn in (95.0, 105.0, 115.0):
-        if t_dn <= t < t_dn + 0.3:
+    for t_dn in (92.0, 100.0, 108.0):
+        if t_dn <= t < t_dn + 4.0:
             u[L.U_DCVP_L] = 10.0
             u[L.U_DCVS_R] = 10.0
     if 112.0 <= t < 126.0:

@@ -142,6 +142,8 @@ class DcvParams(ParamGroup):
         '-', lo=0.0, hi=2.0, doc='k_ff = 2 C_v cos(theta_jet): steady flow-force factor')
     closed_port_leakage_area: float = param(
         'm^2', lo=1e-16, hi=1e-8, doc='A_floor: area added to every metering path (> 0)')
+    cylinder_line_area: float = param(
+        'm^2', lo=1e-9, hi=1e-3, doc='A_line: restrictor of the line from the DCV to its cylinder')
 
     def __post_init__(self):
         sec = self.SECTION
@@ -312,6 +314,18 @@ def _clip01(x):
 
 
 @njit
+def series_area(a1, a2):
+    """Equivalent area of two turbulent orifices in series: 1/A^2 = 1/A1^2 + 1/A2^2.
+
+    The line from the DCV's cylinder port to the pulley cylinder carries a
+    restrictor (assumed, see config/plant/dcv.yaml): it sets how fast a fully
+    open DCV moves the sheave, i.e. how far the ratio moves within one 0.1 s
+    control interval of the paper's 10 V / 0 V rule-based controller.
+    """
+    return a1 * a2 / math.sqrt(a1 * a1 + a2 * a2)
+
+
+@njit
 def dcv_areas(d, s):
     """Flow areas [m^2] of eq. (31) at s [m]: (A_C, A_P, A_T, A_Pspr, A_Tspr).
 
@@ -413,7 +427,8 @@ def dcv_derivatives(d, h, sp, s, v, i_l, i_r, p_valve, p_spr_l, p_spr_r, p_suppl
     # flows through the (31) areas and the (33) clearance, orifice law (parameters.md 7.1)
     q_p = orifice_flow(cd, a_p + a_fl, p_supply - p_valve, rho, ptr)
     q_t = orifice_flow(cd, a_t + a_fl, p_valve - pt, rho, ptr)
-    q_c = orifice_flow(cd, a_c + a_fl, p_valve - p_cyl, rho, ptr)
+    q_c = orifice_flow(cd, series_area(a_c + a_fl, d.cylinder_line_area), p_valve - p_cyl,
+                       rho, ptr)
     q_ps = orifice_flow(cd, a_ps + a_fl, p_supply - p_spr_l, rho, ptr)
     q_ts = orifice_flow(cd, a_ts + a_fl, p_spr_r - pt, rho, ptr)
     q_ll = orifice_flow(cd, a_lk, p_valve - p_spr_l, rho, ptr)
@@ -487,7 +502,7 @@ def dcv_valve_pressure_qs(d, h, s, p_spr_l, p_spr_r, p_supply, p_cyl):
     a_c, a_p, a_t, _aps, _ats = dcv_areas(d, s)
     a_p += a_fl
     a_t += a_fl
-    a_c += a_fl
+    a_c = series_area(a_c + a_fl, d.cylinder_line_area)
     a_lk = leakage_area(d)
     lo = min(min(min(pt, p_cyl), min(p_supply, p_spr_l)), p_spr_r)
     hi = max(max(max(pt, p_cyl), max(p_supply, p_spr_l)), p_spr_r)

@@ -40,7 +40,9 @@ SWITCH_NAMES = (('tcc', 'forward_clutch', 'reverse_clutch', 'stator', 'wheel')
                 + tuple(f'secondary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS)))
 
 LOCK_SPEED_TOL = 1e-6     # [rad/s] slip below which a just-located zero may stick
-SLIP_NUDGE = 1e-9         # [rad/s] side of zero a slip restarts on when it cannot stick
+SLIP_NUDGE = 1e-4         # [rad/s] side of zero a slip restarts on when it cannot stick;
+#                           larger than the finite-difference step of the Jacobian (~1e-5 rad/s
+#                           at driveline speeds), which must not straddle the friction sign
 REARM_WINDOW = 1e-3       # [s] a switching function found at zero is ignored this long
 MAX_EVENTS_PER_INTERVAL = 500
 
