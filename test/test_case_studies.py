@@ -1,0 +1,189 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""The paper's three case studies (Section XII), measured on the offline run logs.
+
+Each scenario runs once per test session in closed loop at 10 Hz (runner.offline)
+with 10 ms samples; the assertions are on times, signs, orders and continuity.
+"""
+import numpy as np
+import pytest
+
+from icepowertrain_ros.model import layout as L
+from icepowertrain_ros.model.planetary import reverse_ratio
+from icepowertrain_ros.runner.offline import run_offline
+from icepowertrain_ros.model import plant as PL
+from icepowertrain_ros.model.simulate import PlantModel
+
+RATIOS = (0.4352, 0.67, 0.93, 1.215, 1.6639)
+
+
+@pytest.fixture(scope='module')
+def model():
+    return PlantModel.from_config()
+
+
+@pytest.fixture(scope='module')
+def traffic(model):
+    return run_offline('traffic', model=model, sample_dt=0.01)
+
+
+@pytest.fixture(scope='module')
+def stop_and_go(model):
+    return run_offline('stop_and_go', model=model, sample_dt=0.01)
+
+
+@pytest.fixture(scope='module')
+def reverse(model):
+    return run_offline('reverse', model=model, sample_dt=0.01)
+
+
+def arr(run, name):
+    return np.asarray(run[name], dtype=float)
+
+
+def mode_events(run, text):
+    return [e.t for e in run.events if e.changed_modes and text in e.line()]
+
+
+# --- A. maneuvering through traffic -------------------------------------------------
+
+@pytest.mark.timeout(600)
+def test_traffic_runs_to_its_end(traffic):
+    assert traffic.status == 'complete', traffic.error
+    assert traffic.end_time == pytest.approx(150.0)
+
+
+def test_traffic_neutral_to_drive_reaches_direct_drive_without_a_jump(traffic):
+    t = traffic.t
+    lock = mode_events(traffic, 'forward clutch locked')
+    assert lock and 5.0 < lock[0] < 7.0  # gear request at 5 s (5 s start-up gap)
+    sun, ring, car = (arr(traffic, n) for n in
+                      ('turbine_speed_rad_s', 'ring_speed_rad_s', 'carrier_speed_rad_s'))
+    k = np.searchsorted(t, lock[0] + 2.0)
+    assert ring[k] == pytest.approx(sun[k], rel=0.01)
+    assert car[k] == pytest.approx(sun[k], rel=0.01)
+    # Continuous through the engagement: no step larger than a fraction of the speed.
+    m = (t > 4.9) & (t < lock[0] + 1.0)
+    for w in (sun, ring, car):
+        assert np.max(np.abs(np.diff(w[m]))) < 30.0  # rad/s per 10 ms; speeds ~400 rad/s
+
+
+def test_traffic_tcc_locks_and_unlocks_by_the_strategy(traffic):
+    lock = mode_events(traffic, 'tcc locked')
+    unlock = mode_events(traffic, 'tcc unlocked')
+    assert lock and unlock and lock[0] < unlock[0]
+    assert 15.0 < lock[0] < 30.0      # paper: ~20 s
+    assert 105.0 < unlock[0] < 120.0  # paper: ~115 s
+    k = int(np.searchsorted(traffic.tick_t, lock[0])) - 1
+    # Inflow was commanded under the paper's conditions: ratio > 0.65, > 3.5 V, no brake.
+    on = [j for j in range(k + 1) if traffic.u[j][L.U_TCC_IN] > 0]
+    assert on
+    j = on[0]
+    assert traffic.tick_x[j][L.R_G] > 0.65 and traffic.u[j][L.U_THROTTLE] > 3.5
+    assert traffic.u[j][L.U_BRAKE] == 0.0
+    # It unlocks after the braking starts (outflow on with the brake).
+    brake_on = [traffic.tick_t[j] for j in range(len(traffic.u)) if traffic.u[j][L.U_BRAKE] > 0]
+    assert brake_on and brake_on[0] <= unlock[0] < brake_on[0] + 3.0
+
+
+def test_traffic_cvt_shifts_up_and_back_down(traffic):
+    d = np.asarray(traffic.desired_ratio)
+    peak = int(np.argmax(d))
+    assert d[peak] == pytest.approx(RATIOS[-1])
+    assert len(set(np.round(d[:peak + 1], 4))) >= 3  # up through several steps
+    assert len(set(np.round(d[peak:], 4))) >= 4      # and down through them
+    assert d[int(np.searchsorted(traffic.tick_t, 130.0))] == pytest.approx(RATIOS[0])
+    r = arr(traffic, 'cvt_geometric_ratio')
+    assert r.max() > 0.98 * RATIOS[-1]
+    # It settles on its targets: after the first upshift the ratio sits in the 1 % band.
+    t = traffic.t
+    k = np.searchsorted(t, 40.0)
+    assert r[k] == pytest.approx(0.67, rel=0.01)
+
+
+def test_traffic_engine_speed_dips_at_every_upshift(traffic):
+    d = np.asarray(traffic.desired_ratio)
+    tt = np.asarray(traffic.tick_t)
+    ups = [tt[i + 1] for i in range(len(d) - 1) if d[i + 1] > d[i]]
+    assert ups
+    t = traffic.t
+    we = arr(traffic, 'engine_speed_rad_s')
+    r = arr(traffic, 'cvt_geometric_ratio')
+    dipped = 0
+    for t_up in ups:
+        m = (t >= t_up) & (t < t_up + 8.0)
+        if r[m].max() - r[m][0] < 0.1:
+            continue  # the ratio did not move in this window (a change superseded at once)
+        i0 = np.argmax(m)
+        assert we[m].min() < we[i0]
+        dipped += 1
+    assert dipped >= 2
+
+
+def test_traffic_stator_holds_in_multiplication_and_turns_once_coupled(traffic):
+    t = traffic.t
+    sr = arr(traffic, 'tc_speed_ratio')
+    open_tc = arr(traffic, 'tcc_locked') == 0
+    held = arr(traffic, 'stator_locked') == 1
+    ws = arr(traffic, 'stator_speed_rad_s')
+    mult = (sr < 0.5) & open_tc & (t > 5.5)
+    coupled = (sr > 0.9) & open_tc & (t > 5.5)
+    assert mult.any() and coupled.any()
+    assert held[mult].all()
+    assert np.median(ws[coupled]) > 1.0
+
+
+def test_traffic_tc_torque_ratio_spikes_at_engagement_while_speed_ratio_dips(traffic):
+    t = traffic.t
+    tr = arr(traffic, 'tc_torque_ratio')
+    sr = arr(traffic, 'tc_speed_ratio')
+    m = (t > 5.0) & (t < 7.0)
+    assert tr[m].max() > 1.5 and sr[m].min() < 0.4
+    steady = (t > 40.0) & (t < 50.0)  # locked, cruising
+    assert np.all(np.abs(sr[steady] - 1.0) < 1e-3)
+
+
+# --- B. stop and go -----------------------------------------------------------------
+
+def test_stop_and_go_stops_idles_and_pulls_away(stop_and_go):
+    run = stop_and_go
+    assert run.status == 'complete', run.error
+    t = run.t
+    v = arr(run, 'vehicle_speed_m_s')
+    stopped = t[(np.abs(v) < 0.01) & (t > 8.0)]
+    assert 10.5 < stopped.min() < 13.5 and 16.0 < stopped.max() < 19.0  # paper: 12.5, 17.5
+    assert v[-1] > 3.0  # pulls away after the brake is released
+    r = arr(run, 'cvt_geometric_ratio')
+    assert np.max(np.abs(r - 0.4352)) < 2e-3  # ratio held, DCVs idle
+    m = (t > 13.0) & (t < 16.0)
+    for name in ('turbine_speed_rad_s', 'ring_speed_rad_s', 'carrier_speed_rad_s',
+                 'secondary_pulley_speed_rad_s'):
+        assert np.max(np.abs(arr(run, name)[m])) < 0.05  # stopped
+    we = arr(run, 'engine_speed_rad_s')[m]
+    assert we.min() > 40.0 and np.ptp(we) < 1.0  # the engine idles on
+    tr = arr(run, 'tc_torque_ratio')
+    assert tr[m].min() > 0.98 * tr[(t > 5.0)].max()  # torque ratio at its stall maximum
+
+
+# --- C. reverse ---------------------------------------------------------------------
+
+def test_reverse_holds_the_ring_backs_up_and_releases(reverse, model):
+    run = reverse
+    assert run.status == 'complete', run.error
+    t = run.t
+    lock = mode_events(run, 'reverse clutch locked')
+    unlock = mode_events(run, 'reverse clutch unlocked')
+    assert lock and 5.0 < lock[0] < 7.0
+    sun = arr(run, 'turbine_speed_rad_s')
+    car = arr(run, 'carrier_speed_rad_s')
+    ring = arr(run, 'ring_speed_rad_s')
+    m = (t > lock[0] + 0.5) & (t < 11.0)
+    assert np.all(np.abs(ring[m]) < 1e-3 * np.abs(sun[m]).max())
+    rr = reverse_ratio(model.P[PL.K_PG])
+    assert np.allclose(car[m] / sun[m], -rr, rtol=1e-3)
+    v = arr(run, 'vehicle_speed_m_s')
+    assert v.min() < -1.0
+    out_on = [run.tick_t[j] for j in range(len(run.u)) if run.u[j][L.U_RC_OUT] > 0]
+    assert out_on and unlock and 0.0 < unlock[-1] - out_on[0] < 1.5  # paper: ~0.8 s
+    for w in (sun, ring, car):
+        assert np.max(np.abs(np.diff(w))) < 30.0  # continuous through N->R and R->N
