@@ -268,3 +268,14 @@ def test_unknown_key_is_named():
     sec['pump_speed'] = {'value': 1.0, 'unit': 'rad/s', 'source': 'x'}
     with pytest.raises(ParameterError, match='hydraulics.pump_speed'):
         load(sec)
+
+
+def test_a_chamber_pressure_stops_falling_at_the_cavitation_pressure(h):
+    # An expanding closed chamber (dP/dt < 0 with no inflow) must not reach negative
+    # absolute pressure: integrate dP/dt = -1e9 Pa/s through the cavitation band.
+    sol = solve_ivp(lambda t, y: [hy.cavitation_limited_rate(h, y[0], -1e9)], (0, 1.0), [2e5],
+                    method='Radau', rtol=1e-8, atol=1.0)
+    assert sol.y[0, -1] >= h.cavitation_pressure - 1.0
+    assert sol.y[0, -1] < h.cavitation_pressure + h.cavitation_band
+    assert hy.cavitation_limited_rate(h, 1e6, 5e8) == 5e8  # rising pressure untouched
+    assert hy.cavitation_limited_rate(h, 1e6, -5e8) == -5e8  # far above: untouched

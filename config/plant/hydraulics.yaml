@@ -78,3 +78,11 @@ hydraulics:
     value: 2.0e-11
     unit: m^3/(s Pa)
     source: "assumed, ~6 L/min lubrication/cooler flow at 5 MPa: reference/parameters.md 7.2"
+  cavitation_pressure:
+    value: 5.0e3
+    unit: Pa
+    source: "assumed: air release / vapour pressure of warm ATF (a few kPa absolute)"
+  cavitation_band:
+    value: 2.0e4
+    unit: Pa
+    source: "assumed: a falling chamber pressure comes to rest over 20 kPa above the cavitation pressure (keeps the rate continuous)"

@@ -98,6 +98,10 @@ class HydraulicsParams(ParamGroup):
         'm^3', lo=1e-7, hi=1e-2, doc='V_red: reduced-pressure line volume')
     lube_bleed_conductance: float = param(
         'm^3/(s Pa)', lo=0.0, hi=1e-8, doc='K_lube: laminar lube/cooler bleed of the pump line')
+    cavitation_pressure: float = param(
+        'Pa', lo=0.0, hi=5e4, doc='p_cav: absolute pressure at which ATF releases air / cavitates')
+    cavitation_band: float = param(
+        'Pa', lo=1.0, hi=1e5, doc='band above p_cav over which a falling pressure is stopped')
 
 
 def supply_initial_state(h):
@@ -106,6 +110,21 @@ def supply_initial_state(h):
     Both equal the tank pressure (1e5 Pa in config, = paper Table 3's P_pump(0)).
     """
     return (h.tank_pressure, h.tank_pressure)
+
+
+@njit
+def cavitation_limited_rate(h, p, dp_dt):
+    """dP/dt of a closed chamber, stopped as P falls to the cavitation pressure.
+
+    A chamber whose volume grows faster than oil flows in (a pulley cylinder
+    behind a closed DCV while the ratio shifts) would otherwise integrate to
+    negative absolute pressure; real oil releases air / cavitates instead, so
+    a falling pressure is brought to rest over cavitation_band above p_cav.
+    """
+    if dp_dt >= 0.0:
+        return dp_dt
+    x = (p - h.cavitation_pressure) / h.cavitation_band
+    return dp_dt * min(max(x, 0.0), 1.0)
 
 
 @njit

@@ -39,7 +39,7 @@ from .cvt import (belt_slip, belt_torques, clamping_forces, equilibrium_force_ra
                   radii_from_ratio, ratio_rate, sheave_position, traction_coefficient)
 from .dcv import dcv_derivatives, dcv_mode
 from .engine import engine_torques, manifold_pressure_derivative
-from .hydraulics import orifice_flow_hyd, supply_derivatives
+from .hydraulics import cavitation_limited_rate, orifice_flow_hyd, supply_derivatives
 from .jit import njit
 from .planetary import carrier_speed, carrier_coefficients, inertia_matrix
 from .solenoid import onoff_solenoid_derivatives, onoff_valve_area
@@ -234,11 +234,12 @@ def evaluate(x, u, modes, P, consts, dx, y, lam):
         q_pump_drawn += q_sup
         if k == 0:
             vol = cv.primary_dead_volume + cv.primary_piston_area * x_p
-            dx[L.P_CYL_P] = hyd.bulk_modulus / vol * (q_cyl - cv.primary_piston_area * k_x * drp)
+            dx[L.P_CYL_P] = cavitation_limited_rate(
+                hyd, p_cyl_p, hyd.bulk_modulus / vol * (q_cyl - cv.primary_piston_area * k_x * drp))
         else:
             vol = cv.secondary_dead_volume + cv.secondary_piston_area * x_s
-            dx[L.P_CYL_S] = (hyd.bulk_modulus / vol
-                             * (q_cyl - cv.secondary_piston_area * k_x * drs))
+            dx[L.P_CYL_S] = cavitation_limited_rate(
+                hyd, p_cyl_s, hyd.bulk_modulus / vol * (q_cyl - cv.secondary_piston_area * k_x * drs))
 
     # --- hydraulic supply: pump head and reduced line (Section VII, [24]) ---
     dpp, dpr_, t_pump = supply_derivatives(hyd, w_e, x[L.P_PUMP], p_red, q_pump_drawn,
