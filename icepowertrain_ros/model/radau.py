@@ -52,6 +52,10 @@ MAX_FACTOR = 10.0
 EPS = 2.220446049250313e-16
 # Below this step [s] a failing Newton iteration is checked for a switch just ahead.
 PREDICTOR_EVENT_STEP = 1e-7
+# Refresh the Jacobian after a step whose Newton iteration contracted slower than
+# this (Hairer's THET; 1e-3 by default, 0.1 advised when the Jacobian is expensive:
+# here it is 61 derivative evaluations and two LU factorisations).
+JAC_REFRESH_RATE = 0.1
 
 # Return status of integrate().
 ST_DONE, ST_EVENT, ST_FAILED_STEP, ST_FAILED_NAN = 0, 1, -1, -2
@@ -386,7 +390,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, arme
             else:
                 accepted = True
         # Step accepted: step-size prediction and Jacobian refresh policy.
-        recompute_jac = n_iter > 2 and rate > 1e-3
+        recompute_jac = n_iter > 2 and rate > JAC_REFRESH_RATE
         if err_old < 0.0 or h_abs_old < 0.0 or err == 0.0:
             mult = 1.0
         else:
