@@ -138,7 +138,7 @@ OUTPUTS = (
     ('turbine_torque_nm', 'N m', 'fluid torque on the turbine tau_t0'),
     ('stator_torque_nm', 'N m', 'stator reaction torque'),
     ('tc_speed_ratio', '-', 'torque converter speed ratio w_t / w_e'),
-    ('tc_torque_ratio', '-', 'torque converter torque ratio tau_t0 / tau_i0'),
+    ('tc_torque_ratio', '-', 'torque converter torque ratio tau_t0 / tau_i0 (1 while locked)'),
     ('tcc_torque_nm', 'N m', 'torque through the TCC friction (eq. 3)'),
     ('tcc_normal_force_n', 'N', 'TCC plate normal force'),
     ('forward_clutch_torque_nm', 'N m', 'forward clutch friction torque'),

@@ -355,7 +355,12 @@ def evaluate(x, u, modes, P, consts, dx, y, lam):
     y[L.Y_T_TURB] = t_t0
     y[L.Y_T_STAT] = resid[D_S] if modes[L.M_STATOR] else 0.0
     y[L.Y_TC_SR] = w_sg / w_e if abs(w_e) > 1.0 else 0.0
-    y[L.Y_TC_TR] = t_t0 / t_i0 if abs(t_i0) > 1e-3 else 0.0
+    # Locked, the converter passes the torque 1:1 through its clutch; with almost no
+    # fluid torque the fluid ratio is 0/0, reported as 1 rather than noise.
+    if modes[L.M_TCC] or abs(t_i0) < 1.0:
+        y[L.Y_TC_TR] = 1.0
+    else:
+        y[L.Y_TC_TR] = t_t0 / t_i0
     y[L.Y_T_TCC] = resid[D_TCC] if modes[L.M_TCC] else t_tcc
     y[L.Y_FN_TCC] = fn_tcc
     y[L.Y_T_FC] = resid[D_FC] if modes[L.M_FC] else t_fc

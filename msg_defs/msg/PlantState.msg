@@ -167,7 +167,7 @@ float64 turbine_torque_nm
 float64 stator_torque_nm
 # torque converter speed ratio w_t / w_e [-]
 float64 tc_speed_ratio
-# torque converter torque ratio tau_t0 / tau_i0 [-]
+# torque converter torque ratio tau_t0 / tau_i0 (1 while locked) [-]
 float64 tc_torque_ratio
 # torque through the TCC friction (eq. 3) [N m]
 float64 tcc_torque_nm
