@@ -104,32 +104,16 @@ def test_engine_speed_at_first_upshift(v):
     assert 2200.0 < w_primary * 30 / math.pi < 2600.0
 
 
-def test_differential_efficiency_direction(v):
-    eta, rd = v.differential_efficiency, v.final_drive_ratio
-    w = 50.0          # wheel well above the smoothing speed
-    # engine drives the wheels: eta tau / r_d
-    assert V.wheel_drive_torque(v, 100.0, w) == pytest.approx(eta * 100.0 / rd, rel=1e-9)
-    assert V.wheel_drive_torque(v, -100.0, -w) == pytest.approx(-eta * 100.0 / rd, rel=1e-9)
-    # overrun (wheel drives the engine): the printed 1/(eta r_d) to first order in 1 - eta
-    over = V.wheel_drive_torque(v, -100.0, w)
-    assert over == pytest.approx(-100.0 / (eta * rd), rel=2 * (1 - eta) ** 2)
-    # at rest no loss; continuous through tau_d = 0
-    assert V.wheel_drive_torque(v, 100.0, 0.0) == pytest.approx(100.0 / rd)
-    assert V.wheel_drive_torque(v, 0.0, w) == 0.0
-    assert abs(V.wheel_drive_torque(v, 1e-9, w)) < 1e-7
-    assert abs(V.wheel_drive_torque(v, -1e-9, w)) < 1e-7
-
-
-def test_differential_never_creates_energy(v):
+def test_differential_loses_its_efficiency_share_and_never_creates_energy(v):
+    eta = v.differential_efficiency
+    w = 50.0  # wheel well above the smoothing speed
+    assert V.differential_loss_torque(v, 100.0, w) == pytest.approx((1 - eta) * 100.0, rel=1e-6)
+    assert V.differential_loss_torque(v, -100.0, w) == pytest.approx((1 - eta) * 100.0, rel=1e-6)
+    assert V.differential_loss_torque(v, 100.0, 0.0) == 0.0  # no loss at rest
     rng = np.random.default_rng(3)
-    for _ in range(5000):
-        tau_d = rng.uniform(-500, 500)
-        w_w = rng.uniform(-100, 100)
-        tau_w = V.wheel_drive_torque(v, tau_d, w_w)
-        p_in = tau_d * (w_w / v.final_drive_ratio)      # into the differential from the CVT
-        assert p_in - tau_w * w_w >= -1e-9
-        assert V.secondary_load_torque(v, tau_w, w_w) == pytest.approx(tau_d, rel=1e-12,
-                                                                       abs=1e-12)
+    for _ in range(2000):
+        tau, w_w = rng.uniform(-500, 500), rng.uniform(-100, 100)
+        assert V.differential_loss_torque(v, tau, w_w) * w_w >= 0.0  # always dissipates
 
 
 # ---------------------------------------------------------------- quarter-car coast-down

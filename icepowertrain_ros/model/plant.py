@@ -46,7 +46,7 @@ from .solenoid import onoff_solenoid_derivatives, onoff_valve_area
 from .throttle_actuator import throttle_actuator_derivatives, throttle_angle
 from .torque_converter import fluid_torques, loop_head
 from .tyre import longitudinal_force, regularized_slip, rolling_resistance
-from .vehicle import aero_drag, grade_force, normal_load
+from .vehicle import aero_drag, differential_loss_torque, grade_force, normal_load
 
 # Positions in the parameter tuple P (see model.params_bundle).
 (K_TH, K_ENG, K_TC, K_TCC, K_FC, K_RC, K_PG, K_CVT, K_HYD, K_OSOL, K_DSOL, K_DCV,
@@ -287,8 +287,7 @@ def evaluate(x, u, modes, P, consts, dx, y, lam):
     # Differential loss (1 - eta_d) of the transmitted belt torque, always
     # dissipative: eq. (36)'s 1/eta_d is energy-correct only for power flowing
     # back from the wheels, and would create energy when coasting.
-    t_diff_loss = (1.0 - veh.differential_efficiency) * abs(tau_s) * math.tanh(
-        w_w / veh.differential_loss_speed)
+    t_diff_loss = differential_loss_torque(veh, tau_s, w_w)
 
     # --- mass matrix and forces of the generalised speeds ---
     m = np.zeros((N_DOF, N_DOF))

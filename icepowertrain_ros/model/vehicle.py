@@ -21,12 +21,11 @@ Decisions recorded here (reference/parameters.md sections 11, 12, 14):
 - Differential: w_w = r_d w_scvt as printed (r_d = 1/final-drive ratio < 1).
   The printed tau_w = tau_d/(eta_d r_d) gives out more power than goes in
   whenever the engine drives the wheels (correct only in overrun). Here
-  :func:`wheel_drive_torque` uses a dissipative constant-efficiency loss:
-  tau_w = (tau_d/r_d)(1 - (1 - eta_d) sgn(tau_d) tanh(w_w/w_eps)), i.e.
-  eta_d tau_d/r_d when the engine drives (tau_d w_w > 0) and
-  (2 - eta_d) tau_d/r_d (= tau_d/(eta_d r_d) to first order in 1 - eta_d,
-  0.16 % off at eta_d = 0.96) in overrun. It is continuous in tau_d (both
-  branches vanish at tau_d = 0), smooth in w_w, and never creates energy.
+  :func:`differential_loss_torque` is a dissipative constant-efficiency loss
+  on the torque the belt delivers: (1 - eta_d)|tau_in| tanh(w_w/w_eps)
+  against the rotation, i.e. eta_d of the torque reaches the wheels when the
+  engine drives, and the loss brakes (never drives) in overrun. It is
+  continuous, smooth in w_w, and never creates energy.
 - Final drive 4.5 (r_d = 1/4.5): with the paper's shift schedule (39) the
   light-throttle upshift speeds 25 / 65 / 135 km/h give ~2400 / 4000 / 4600 rpm
   (5.5 would give 2900 / 4900 / 5600 rpm, parameters.md 12), while the LOW
@@ -101,32 +100,14 @@ def wheel_speed(v, omega_scvt):
 
 
 @njit
-def wheel_drive_torque(v, tau_d, omega_w):
-    """Drive torque at the wheel tau_w [N m] from the secondary-side torque tau_d [N m].
+def differential_loss_torque(v, tau_in, omega_w):
+    """Loss torque [N m] of the differential, acting on the CVT secondary shaft.
 
-    tau_w = (tau_d/r_d)(1 - (1 - eta_d) sgn(tau_d) tanh(w_w/w_eps)) (replaces
-    (36)'s tau_d/(eta_d r_d), see module doc); omega_w [rad/s]. The loss power
-    (tau_d/r_d) w_w - tau_w w_w is never negative.
+    (1 - eta_d) |tau_in| tanh(w_w / w_eps) opposing the wheel's rotation, with
+    tau_in the torque the belt delivers to the secondary (known explicitly in
+    the aggregate, unlike the internal torque tau_d of (36)). Its power
+    loss * w_w is never negative: eta_d of the transmitted torque is lost when
+    the engine drives, and the same loss brakes in overrun (see module doc).
     """
-    if tau_d == 0.0:
-        return 0.0
-    loss = (1.0 - v.differential_efficiency) * math.tanh(omega_w / v.differential_loss_speed)
-    if tau_d < 0.0:
-        loss = -loss
-    return tau_d / v.final_drive_ratio * (1.0 - loss)
-
-
-@njit
-def secondary_load_torque(v, tau_w, omega_w):
-    """Inverse of :func:`wheel_drive_torque`: the tau_d [N m] that delivers tau_w [N m].
-
-    For eliminating tau_d between (27) and (36). The factor 1 - loss lies in
-    [eta_d, 2 - eta_d] > 0, so sgn(tau_d) = sgn(tau_w) and the inverse is
-    explicit and continuous.
-    """
-    if tau_w == 0.0:
-        return 0.0
-    loss = (1.0 - v.differential_efficiency) * math.tanh(omega_w / v.differential_loss_speed)
-    if tau_w < 0.0:
-        loss = -loss
-    return tau_w * v.final_drive_ratio / (1.0 - loss)
+    return ((1.0 - v.differential_efficiency) * abs(tau_in)
+            * math.tanh(omega_w / v.differential_loss_speed))
