@@ -175,3 +175,23 @@ def test_advance_is_a_pure_function_of_its_arguments(model):
     a, _ = model.advance(st, drive_inputs(5.0), 0.1)
     b, _ = model.advance(st, drive_inputs(5.0), 0.1)
     assert np.array_equal(a.x, b.x) and isinstance(a, SimState)
+
+
+def test_coloured_jacobian_equals_the_dense_one(model):
+    from icepowertrain_ros.model import radau as RD
+    st, _ = run(model, drive_inputs, 6.0)
+    u = drive_inputs(6.0)
+    f0 = PL.derivatives(st.x, u, st.modes, model.P, model.consts)
+    n = L.N_STATES
+    nfev = np.zeros(1, dtype=np.int64)
+    dense = np.empty((n, n))
+    coloured = np.empty((n, n))
+    RD.numerical_jacobian(st.x, f0, u, st.modes, model.P, model.consts, model.typical,
+                          np.arange(n, dtype=np.int64), np.ones((n, n), dtype=np.bool_),
+                          dense, nfev)
+    n_dense = int(nfev[0])
+    RD.numerical_jacobian(st.x, f0, u, st.modes, model.P, model.consts, model.typical,
+                          model.jac_colors, model.jac_pattern, coloured, nfev)
+    assert int(nfev[0]) - n_dense == model.jac_colors.max() + 1 < n / 2  # fewer evaluations
+    assert np.array_equal(coloured, np.where(model.jac_pattern, dense, 0.0))
+    assert np.all(dense[~model.jac_pattern] == 0.0)  # the pattern misses no coupling here

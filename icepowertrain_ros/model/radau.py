@@ -129,18 +129,35 @@ def _fun(x, u, modes, P, consts, nfev):
 
 
 @njit
-def numerical_jacobian(x, f0, u, modes, P, consts, typical, jac, nfev):
-    """Forward-difference Jacobian; step sqrt(eps) * max(|x_j|, typical_j)."""
+def numerical_jacobian(x, f0, u, modes, P, consts, typical, colors, pattern, jac, nfev):
+    """Forward-difference Jacobian, one evaluation per colour of columns.
+
+    Columns with disjoint row patterns share a colour (Curtis-Powell-Reid) and
+    are perturbed together; step sqrt(eps) * max(|x_j|, typical_j). With
+    colors = 0..n-1 and a full pattern this is the plain dense difference.
+    """
     n = x.shape[0]
-    xp = x.copy()
+    n_colors = 0
+    for j in range(n):
+        if colors[j] + 1 > n_colors:
+            n_colors = colors[j] + 1
+    step = np.empty(n)
     for j in range(n):
         d = 1.4901161193847656e-08 * max(abs(x[j]), typical[j])
-        xp[j] = x[j] + d
-        d = xp[j] - x[j]
+        step[j] = (x[j] + d) - x[j]
+    jac[:, :] = 0.0
+    xp = x.copy()
+    for c in range(n_colors):
+        for j in range(n):
+            if colors[j] == c:
+                xp[j] = x[j] + step[j]
         fj = _fun(xp, u, modes, P, consts, nfev)
-        for i in range(n):
-            jac[i, j] = (fj[i] - f0[i]) / d
-        xp[j] = x[j]
+        for j in range(n):
+            if colors[j] == c:
+                for i in range(n):
+                    if pattern[i, j]:
+                        jac[i, j] = (fj[i] - f0[i]) / step[j]
+                xp[j] = x[j]
 
 
 @njit
@@ -179,8 +196,8 @@ def _locate(y_old, q, t_old, h, g_old_k, g_new_k, k, u, modes, P, consts, bounds
 
 
 @njit
-def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, armed, bounds,
-              sample_times, samples, stats):
+def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, pattern, h_init,
+              armed, bounds, sample_times, samples, stats):
     """Integrate from t0 to t1 or to the first armed switching event.
 
     Returns (status, t, x, event_index, h_next, n_samples). stats (int64[3]) is
@@ -194,7 +211,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, arme
     y = x0.copy()
     f = _fun(y, u, modes, P, consts, nfev)
     jac = np.empty((n, n))
-    numerical_jacobian(y, f, u, modes, P, consts, typical, jac, nfev)
+    numerical_jacobian(y, f, u, modes, P, consts, typical, colors, pattern, jac, nfev)
     stats[1] += 1
     current_jac = True
     lu_r = np.empty((n, n))
@@ -328,7 +345,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, arme
                 if not converged:
                     if current_jac:
                         break
-                    numerical_jacobian(y, f, u, modes, P, consts, typical, jac, nfev)
+                    numerical_jacobian(y, f, u, modes, P, consts, typical, colors, pattern, jac, nfev)
                     stats[1] += 1
                     current_jac = True
                     lu_valid = False
@@ -445,7 +462,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, h_init, arme
             break
         f = _fun(y, u, modes, P, consts, nfev)
         if recompute_jac:
-            numerical_jacobian(y, f, u, modes, P, consts, typical, jac, nfev)
+            numerical_jacobian(y, f, u, modes, P, consts, typical, colors, pattern, jac, nfev)
             stats[1] += 1
             current_jac = True
         else:

@@ -133,6 +133,71 @@ class PlantModel:
         self.rtol = rtol
         self.atol = self._atol(atol_scale)
         self.typical = self._atol(1.0)
+        self.jac_pattern, self.jac_colors = self._jacobian_structure()
+
+    def _jacobian_structure(self):
+        """Sparsity pattern of the Jacobian and a colouring of its columns.
+
+        The pattern is the union of the non-zeros of dense finite-difference
+        Jacobians at the start state and at scattered states (speeds, strokes,
+        pressures and spool positions spread over their working ranges), under
+        every combination of the discrete modes, plus the diagonal. A coupling
+        it missed would only slow the Newton iteration (the Jacobian is an
+        approximation in Radau's simplified Newton), never change the solution.
+        """
+        n = L.N_STATES
+        x0 = self.initial_state_raw()
+        rng = np.random.default_rng(20261214)
+        scale = self._atol(1.0) * 100.0
+        pattern = np.eye(n, dtype=np.bool_)
+        all_cols = np.arange(n, dtype=np.int64)
+        full = np.ones((n, n), dtype=np.bool_)
+        jac = np.empty((n, n))
+        nfev = np.zeros(1, dtype=np.int64)
+        for k in range(24):
+            x = x0.copy()
+            if k:
+                x = x0 + rng.uniform(-1.0, 1.0, n) * scale
+                x[L.W_E] = rng.uniform(20.0, 600.0)
+                for i in (L.W_T, L.W_RG, L.W_FC, L.W_TCC, L.W_SCVT, L.W_S):
+                    x[i] = rng.uniform(-50.0, 500.0)
+                x[L.V_X] = rng.uniform(-5.0, 40.0)
+                x[L.P_MAN] = rng.uniform(2e4, 1.05e5)
+                x[L.P_BRK_APPLY] = rng.uniform(2e4, 1.0e5)
+                x[L.V_TC] = rng.uniform(-2.0, 12.0)
+                x[L.R_G] = rng.uniform(0.44, 2.2)
+                for i in (L.S_TCP, L.S_FCP, L.S_RCP):
+                    x[i] = rng.uniform(0.0, 2.5e-3)
+                for i in (L.S_DCVP, L.S_DCVS):
+                    x[i] = rng.uniform(21.3e-3, 25.7e-3)
+                for i in (L.S_TCC_IN, L.S_TCC_OUT, L.S_FC_IN, L.S_FC_OUT, L.S_RC_IN, L.S_RC_OUT):
+                    x[i] = rng.uniform(0.0, 1e-3)
+                for i in (L.P_TCP, L.P_FCP, L.P_RCP, L.P_PUMP, L.P_RED, L.P_CYL_P, L.P_CYL_S,
+                          L.PV_DCVP, L.PV_DCVS, L.P_BRK_WHEEL):
+                    x[i] = rng.uniform(1.2e5, 5e6)
+            u = rng.uniform(0.0, 12.0, L.N_INPUTS)
+            u[L.U_BRAKE] = rng.uniform(0.0, 300.0)
+            for m in range(2 ** L.N_MODES):
+                modes = np.array([(m >> b) & 1 for b in range(L.N_MODES)], dtype=np.int64)
+                f0 = PL.derivatives(x, u, modes, self.P, self.consts)
+                if not np.all(np.isfinite(f0)):
+                    continue
+                RD.numerical_jacobian(x, f0, u, modes, self.P, self.consts, self.typical,
+                                      all_cols, full, jac, nfev)
+                pattern |= np.isfinite(jac) & (jac != 0.0)
+        # Greedy colouring: a column joins the first colour whose rows it does not touch.
+        colors = np.full(n, -1, dtype=np.int64)
+        used = []
+        for j in range(n):
+            for c, rows in enumerate(used):
+                if not np.any(rows & pattern[:, j]):
+                    colors[j] = c
+                    used[c] = rows | pattern[:, j]
+                    break
+            else:
+                colors[j] = len(used)
+                used.append(pattern[:, j].copy())
+        return pattern, colors
 
     @classmethod
     def from_config(cls, directory=None, overrides=None, **kwargs):
@@ -149,6 +214,15 @@ class PlantModel:
     # ----------------------------------------------------------------- state
     def initial_state(self):
         """Initial conditions of Table 3 (the rest at rest / ambient), modes resolved."""
+        x = self.initial_state_raw()
+        modes = np.zeros(L.N_MODES, dtype=np.int64)
+        u = np.zeros(L.N_INPUTS)
+        state = SimState(0.0, x, modes)
+        self.resolve_modes(state, u)
+        return state
+
+    def initial_state_raw(self):
+        """The continuous initial state vector of Table 3 (see initial_state)."""
         hyd = self.P[PL.K_HYD]
         x = np.zeros(L.N_STATES)
         x[L.P_MAN] = 1.1e5            # Table 3
@@ -164,11 +238,7 @@ class PlantModel:
             x[base:base + 7] = dcv_initial_state(self.P[PL.K_DCV], p_cyl)
         # Brake at rest (brake.py): apply chamber at the vacuum, no wheel pressure.
         x[L.P_BRK_APPLY], x[L.P_BRK_WHEEL] = brake_initial_state(self.P[PL.K_BRAKE], x[L.P_MAN])
-        modes = np.zeros(L.N_MODES, dtype=np.int64)
-        u = np.zeros(L.N_INPUTS)
-        state = SimState(0.0, x, modes)
-        self.resolve_modes(state, u)
-        return state
+        return x
 
     def check_inputs(self, u):
         """Return u as a float array; raise InputError on NaN or out-of-range values."""
@@ -288,7 +358,7 @@ class PlantModel:
             t_stop = t_end if armed.all() else min(t_end, st.t + REARM_WINDOW)
             status, t_new, x_new, ev, h, ns = RD.integrate(
                 st.x, st.t, t_stop, u, st.modes, self.P, self.consts, self.rtol, self.atol,
-                self.typical, h, armed, self.dcv_bounds, sample_times[n_done:],
+                self.typical, self.jac_colors, self.jac_pattern, h, armed, self.dcv_bounds, sample_times[n_done:],
                 samples[n_done:], stats)
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))
