@@ -24,23 +24,14 @@ from pathlib import Path
 import re
 import sys
 
+from icepowertrain_ros.paths import install_prefix
+
 PACKAGE = 'icepowertrain_msgs'
 """ROS package name of the project's interfaces."""
 
 _THIS_PACKAGE = 'icepowertrain_ros'
 _ENV_DIR = 'ICEPOWERTRAIN_MSG_DIR'
 _CONSTANT_RE = re.compile(r'^\s*[A-Za-z][\w/]*(<=\d+)?\s+([A-Z][A-Z0-9_]*)\s*=')
-
-
-def _install_prefix():
-    """Return the prefix whose ``lib/pythonX.Y/site-packages`` holds this module."""
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        if parent.name in ('site-packages', 'dist-packages'):
-            # <prefix>/lib/python3.X/site-packages or <prefix>/local/lib/...
-            prefix = parent.parent.parent
-            return prefix.parent if prefix.name == 'local' else prefix
-    return None
 
 
 def candidate_dirs():
@@ -52,7 +43,7 @@ def candidate_dirs():
     checkout = Path(__file__).resolve().parents[2]
     dirs.append(checkout / 'msg_defs' / 'msg')
     prefixes = []
-    for prefix in (_install_prefix(), Path(sys.prefix)):
+    for prefix in (install_prefix(), Path(sys.prefix)):
         if prefix is not None:
             prefixes.append(prefix)
     for entry in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep):

@@ -20,12 +20,13 @@ Pa, or a negative inertia, is caught).
 from collections import namedtuple
 import dataclasses
 import math
-import os
 from pathlib import Path
 import re
 import sys
 
 import yaml
+
+from icepowertrain_ros.paths import config_dir_candidates
 
 __all__ = [
     'ParameterError', 'ParamGroup', 'param', 'register_group', 'registered_groups',
@@ -108,15 +109,8 @@ def registered_groups():
 
 def default_config_dir():
     """Return the ``config`` folder: of the repo checkout, or of an installed share dir."""
-    env = os.environ.get('ICEPT_CONFIG_DIR')
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve().parent.parent.parent / 'config'
-    if here.is_dir():
-        return here
-    for prefix in (sys.prefix, *os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)):
-        cand = Path(prefix) / 'share' / 'icepowertrain_ros' / 'config'
-        if prefix and cand.is_dir():
+    for cand in config_dir_candidates():
+        if cand.is_dir():
             return cand
     raise ParameterError('cannot find the config folder (set ICEPT_CONFIG_DIR)')
 

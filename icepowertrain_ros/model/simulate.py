@@ -223,7 +223,6 @@ class PlantModel:
 
     def initial_state_raw(self):
         """The continuous initial state vector of Table 3 (see initial_state)."""
-        hyd = self.P[PL.K_HYD]
         x = np.zeros(L.N_STATES)
         x[L.P_MAN] = 1.1e5            # Table 3
         x[L.W_E] = 0.01               # Table 3: the starter's kick

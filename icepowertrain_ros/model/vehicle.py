@@ -40,7 +40,7 @@ from icepowertrain_ros.model.params import ParamGroup, param, register_group
 
 __all__ = [
     'VehicleParams', 'aero_drag', 'grade_force', 'normal_load', 'wheel_speed',
-    'wheel_drive_torque', 'secondary_load_torque',
+    'differential_loss_torque',
 ]
 
 
