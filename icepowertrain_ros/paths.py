@@ -35,7 +35,7 @@ def config_dir_candidates():
     env = os.environ.get('ICEPT_CONFIG_DIR')
     if env:
         dirs.append(Path(env))
-    dirs.append(Path(__file__).resolve().parents[2] / 'config')
+    dirs.append(Path(__file__).resolve().parents[1] / 'config')
     prefixes = [p for p in (install_prefix(), Path(sys.prefix)) if p is not None]
     prefixes += [Path(e) for e in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if e]
     for prefix in prefixes:
