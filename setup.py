@@ -34,6 +34,8 @@ setup(
         ('share/' + package_name + '/msg', sorted(glob('msg_defs/msg/*.msg'))),
         # config/*.yaml and every file in config/ subfolders (plant/, scenarios/, ...)
         *tree('config'),
+        # the scenario bags (bags/<name>/), found by icepowertrain_ros.io.scenario_bag
+        *tree('bags'),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
@@ -46,6 +48,12 @@ setup(
     entry_points={
         'console_scripts': [
             'icepowertrain = icepowertrain_ros.cli:main',
+            'recorder = icepowertrain_ros.nodes.recorder_node:main',
+            'plant = icepowertrain_ros.nodes.plant_node:main',
+            'cvt_controller = icepowertrain_ros.nodes.cvt_controller_node:main',
+            'tcc_controller = icepowertrain_ros.nodes.tcc_controller_node:main',
+            'clutch_sequencer = icepowertrain_ros.nodes.clutch_sequencer_node:main',
+            'scenario_player = icepowertrain_ros.nodes.scenario_player_node:main',
         ],
     },
 )

@@ -25,6 +25,12 @@ SUBCOMMANDS = {
     'sim': ('icepowertrain_ros.cli_sim', 'run a case study offline, record a bag, plot it'),
     'plot': ('icepowertrain_ros.cli_plot', "render the paper's figures from a recorded run"),
     'bench': ('icepowertrain_ros.cli_bench', 'measure speed: real-time factor of the plant'),
+    'graph': ('icepowertrain_ros.cli_graph',
+              'run a case study through the ROS 2 node graph (one process per node)'),
+    'inspect': ('icepowertrain_ros.cli_inspect',
+                'summarize a bag: topics, counts, sim time, complete or cut short; run events'),
+    'bags': ('icepowertrain_ros.cli_bags',
+             'generate (or check) the scenario bags in bags/ from config/scenarios'),
 }
 """``{name: (module, help)}`` of every subcommand."""
 

@@ -30,7 +30,8 @@ def add_arguments(parser):
     """Add the options of ``icepowertrain sim``."""
     known = _known()
     parser.add_argument('scenario', metavar='SCENARIO',
-                        help=f'case study: {", ".join(known)} (or a scenario .yaml path)')
+                        help=f'case study: {", ".join(known)}, a scenario .yaml, or a scenario bag '
+                             '(bag:NAME for bags/NAME, or a bag folder)')
     parser.add_argument('--duration', type=float, default=None, metavar='S',
                         help="simulated time [s] (default: the scenario's duration)")
     parser.add_argument('--out', default=None, metavar='DIR',
@@ -66,11 +67,12 @@ def _progress(t, duration, wall0):
 
 def run(args):
     """Run the scenario; return the exit status (see module doc)."""
-    from icepowertrain_ros.control.scenario import ScenarioError, load_scenario
+    from icepowertrain_ros.control.scenario import ScenarioError
+    from icepowertrain_ros.io.scenario_bag import open_scenario
 
     try:
-        scenario = load_scenario(args.scenario)
-    except ScenarioError as exc:   # unknown name, missing file or a bad table: one line
+        scenario = open_scenario(args.scenario)  # a case study, a .yaml, or a scenario bag
+    except (ScenarioError, ValueError) as exc:  # unknown name, bad table or bag: one line
         return _fail(' '.join(str(exc).split()), 2)
     if args.duration is not None and not args.duration > 0:
         return _fail(f'--duration must be positive, got {args.duration:g}', 2)

@@ -15,6 +15,7 @@ set(msg_files
   "msg/ClutchCommand.msg"
   "msg/DcvCommand.msg"
   "msg/DriverInput.msg"
+  "msg/GearStatus.msg"
   "msg/PlantState.msg"
   "msg/TccCommand.msg"
   "msg/ThrottleCommand.msg"

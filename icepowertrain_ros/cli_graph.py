@@ -1,0 +1,136 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""``icepowertrain graph SCENARIO``: run a case study through the ROS 2 node graph.
+
+Starts the plant, the clutch sequencer, the TCC and CVT controllers and the
+scenario player, each in its own process (and the recorder when it exists),
+runs the scenario to its end (or ``--duration``), stops every node (SIGINT,
+then SIGTERM / SIGKILL after ``--stop-timeout``) and prints a summary. The
+run folder (``runs/<scenario>-graph-<UTC time>/``) holds the node logs, the
+parameter files passed and, with the recorder, the bag. See
+:mod:`icepowertrain_ros.graph`.
+
+Exit status: 0 complete; 1 the plant's solver failed (or a node did not
+start); 2 usage error (unknown scenario, bad option); 3 a lockstep timeout
+stopped the run (``--on-timeout stop``); 130 interrupted (Ctrl-C).
+"""
+import sys
+
+_PROG = 'icepowertrain graph'
+
+
+def add_arguments(parser):
+    """Add the options of ``icepowertrain graph``."""
+    parser.add_argument('scenario', metavar='SCENARIO',
+                        help='case study name (config/scenarios), scenario .yaml path, '
+                             'bag:NAME (bags/NAME) or a bag folder')
+    parser.add_argument('--duration', type=float, default=None, metavar='S',
+                        help="simulated time [s] (default: the scenario's duration)")
+    parser.add_argument('--mode', choices=('lockstep', 'realtime'), default='lockstep',
+                        help='lockstep (default: deterministic, as fast as the graph goes) '
+                             'or realtime (the wall clock, --rate times real time)')
+    parser.add_argument('--rate', type=float, default=1.0, metavar='X',
+                        help='real-time factor in realtime mode (default 1)')
+    parser.add_argument('--namespace', default='/vehicle', metavar='NS',
+                        help='namespace of the vehicle (default /vehicle)')
+    parser.add_argument('--private-clock', action='store_true',
+                        help='remap /clock to <namespace>/clock (several vehicles in a domain)')
+    parser.add_argument('--sample-dt', type=float, default=0.01, metavar='S',
+                        help='step of the published plant/state samples [s], dividing 0.1 '
+                             '(default 0.01; 0.1 = tick-start states only)')
+    parser.add_argument('--on-timeout', choices=('hold', 'stop'), default='hold',
+                        help='lockstep: what a silent command source leads to after '
+                             '--timeout (default hold)')
+    parser.add_argument('--timeout', type=float, default=None, metavar='S',
+                        help='lockstep timeout [s wall] (default: config/graph.yaml, 5 s)')
+    parser.add_argument('--out', default=None, metavar='DIR',
+                        help='run folder (default runs/<scenario>-graph-<UTC time>)')
+    parser.add_argument('--no-record', action='store_true',
+                        help='do not start the recorder node')
+    parser.add_argument('--log-to-screen', action='store_true',
+                        help="nodes' output to this terminal instead of <run>/logs/")
+    parser.add_argument('--stop-timeout', type=float, default=2.0, metavar='S',
+                        help='after SIGINT, wait this long before SIGTERM (default 2 s)')
+    parser.add_argument('--save-history', default=None, metavar='FILE.npz',
+                        help='write the state history received from the plant (decoded '
+                             'values) to FILE.npz')
+
+
+def _fail(message, code):
+    print(f'{_PROG}: {message}', file=sys.stderr)
+    return code
+
+
+def run(args):
+    """Run the graph; return the exit status (module doc)."""
+    from icepowertrain_ros.graph import Graph, GraphOptions
+    from icepowertrain_ros.nodes.driver_sources import SourceError
+    from icepowertrain_ros.runner.offline import check_sample_dt
+
+    if args.duration is not None and not args.duration > 0:
+        return _fail(f'--duration must be positive, got {args.duration:g}', 2)
+    try:
+        sample_dt = check_sample_dt(args.sample_dt) or 0.1
+    except ValueError as exc:
+        return _fail(f'--sample-dt: {exc}', 2)
+    if not 0.01 <= args.rate <= 100.0:
+        return _fail(f'--rate must be within 0.01-100, got {args.rate:g}', 2)
+    opts = GraphOptions(
+        scenario=args.scenario, duration_s=args.duration, namespace=args.namespace,
+        private_clock=args.private_clock, mode=args.mode, real_time_factor=args.rate,
+        sample_dt_s=sample_dt, on_timeout=args.on_timeout, timeout_s=args.timeout,
+        record=False if args.no_record else None, out_dir=args.out,
+        log_to_screen=args.log_to_screen, stop_timeout_s=args.stop_timeout,
+        capture=bool(args.save_history))
+    try:
+        graph = Graph(opts)
+    except (SourceError, ValueError) as exc:
+        return _fail(' '.join(str(exc).split()), 2)
+    print(f'{_PROG}: {graph.source.name} ({graph.source_kind}), {graph.duration_s:g} s, '
+          f'{opts.mode}, namespace {opts.namespace}; nodes: {", ".join(graph.node_names)}; '
+          f'run folder {graph.run_dir}', file=sys.stderr, flush=True)
+    res = graph.run()
+    if args.save_history and res.history is not None:
+        import numpy as np
+        h = dict(res.history)
+        h['events'] = np.array(h['events'], dtype=object)
+        np.savez(args.save_history, **h)
+    print(summary(res, graph))
+    if res.status == 'complete':
+        return 0
+    if res.status == 'interrupted':
+        return 130
+    if res.status == 'lockstep stop':
+        return 3
+    return 1
+
+
+def summary(res, graph):
+    """The lines printed at the end of a run."""
+    from icepowertrain_ros.graph import EXIT_WORDS
+
+    rtf = res.real_time_factor
+    lines = [f'{res.scenario}: {res.status}: {res.sim_time_s:.1f} s simulated in '
+             f'{res.wall_s:.1f} s wall ({rtf:.1f}x real time), {res.ticks} ticks, '
+             f'{res.events} switching events']
+    if res.message:
+        lines.append(f'  {res.message}')
+    codes = ', '.join(f'{n} {c} ({EXIT_WORDS.get(c, "exit")})'
+                      for n, c in sorted(res.exit_codes.items()))
+    lines.append(f'  nodes: {codes}')
+    d = res.diagnostics or {}
+    t, i = d.get('time', {}), d.get('inputs', {})
+    if t:
+        lines.append(f'  plant: {t.get("mode")}, {t.get("real_time_factor")}x real time, '
+                     f'{t.get("lockstep_timeouts")} lockstep timeouts, '
+                     f'{t.get("lockstep_resends")} re-sends, {t.get("missed_ticks")} missed '
+                     'ticks')
+    if i:
+        lines.append(f'  inputs: {i.get("message")}; clamped ticks {i.get("clamped_ticks")}, '
+                     f'safe-state ticks {i.get("safe_state_ticks")}')
+    lines.append(f'  run folder: {res.run_dir}' + (f'; bag: {res.bag}' if res.bag else ''))
+    bad = [n for n, c in res.exit_codes.items() if c not in (0, -2)]
+    for n in bad:
+        for line in graph.log_tail(n, 3):
+            lines.append(f'  [{n}] {line}')
+    return '\n'.join(lines)

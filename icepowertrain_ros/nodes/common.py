@@ -1,0 +1,302 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""What every node shares: QoS profiles, topic names, parameters, the main loop.
+
+QoS profiles (the reasons are in the :mod:`icepowertrain_ros.nodes` docstring):
+:data:`COMMAND_QOS` (commands, gear status, applied inputs, events),
+:func:`state_publisher_qos` / :data:`STATE_SUBSCRIPTION_QOS` (``plant/state``),
+:data:`CLOCK_QOS` and :data:`DIAGNOSTICS_QOS`.
+
+Parameters: :class:`ParamSpec` declares one parameter with a
+``ParameterDescriptor`` (type, range, description, read-only);
+:func:`declare_parameters` declares a list of them and turns every refusal
+(wrong type, out of range, not one of the allowed words) into a
+:class:`StartupError` whose message names the parameter. :func:`run_node` is
+the Jazzy ``main`` pattern and turns a StartupError into one FATAL log line
+and exit status 2.
+"""
+import dataclasses
+import math
+import os
+
+from builtin_interfaces.msg import Time
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                ParameterType)
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+__all__ = [
+    'COMMAND_QOS', 'STATE_SUBSCRIPTION_QOS', 'CLOCK_QOS', 'DIAGNOSTICS_QOS', 'TOPICS',
+    'ParamSpec', 'StartupError', 'declare_parameters', 'run_node', 'state_publisher_qos',
+    'stamp', 'stamp_seconds', 'tick_time', 'is_tick_start', 'quiet_pub', 'quiet_sub',
+    'EXIT_OK', 'EXIT_SOLVER_ERROR',
+    'EXIT_STARTUP_ERROR', 'EXIT_LOCKSTEP_TIMEOUT', 'PARENT_PID_ENV',
+]
+
+EXIT_OK = 0
+EXIT_SOLVER_ERROR = 1
+EXIT_STARTUP_ERROR = 2
+EXIT_LOCKSTEP_TIMEOUT = 3
+
+PARENT_PID_ENV = 'ICEPT_GRAPH_PARENT_PID'
+"""Set by the graph runner: a node exits when that process is gone (no orphans)."""
+
+
+def _qos(depth):
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+
+
+COMMAND_QOS = _qos(10)
+STATE_SUBSCRIPTION_QOS = _qos(10)
+CLOCK_QOS = _qos(10)
+DIAGNOSTICS_QOS = _qos(10)
+
+
+def quiet_pub():
+    """``create_publisher`` keywords: no default QoS event handlers (see below)."""
+    from rclpy.event_handler import PublisherEventCallbacks
+    return {'event_callbacks': PublisherEventCallbacks(use_default_callbacks=False)}
+
+
+def quiet_sub():
+    """``create_subscription`` keywords: no default QoS event handlers.
+
+    rclpy gives every publisher and subscription two default event handlers
+    (incompatible QoS / type warnings), and its executor walks all of them on
+    every wake-up: on the graph's per-tick topics that was 15-20 % of the
+    lockstep tick time on a 2-core machine. A user's node whose QoS does not
+    match still warns, on its side, with its own default handlers.
+    """
+    from rclpy.event_handler import SubscriptionEventCallbacks
+    return {'event_callbacks': SubscriptionEventCallbacks(use_default_callbacks=False)}
+
+
+def state_publisher_qos(depth=100):
+    """QoS of the plant's ``plant/state`` publisher (keep-last ``depth``)."""
+    return _qos(int(depth))
+
+
+# role: relative topic name (the run log's names, icepowertrain_ros.io.runlog.TOPICS)
+TOPICS = {
+    'state': 'plant/state',
+    'tick_state': 'plant/tick_state',
+    'applied_inputs': 'plant/applied_inputs',
+    'events': 'plant/events',
+    'throttle': 'driver/throttle',
+    'driver_input': 'driver/input',
+    'clutch': 'clutch/command',
+    'gear_status': 'clutch/gear_status',
+    'tcc': 'tcc/command',
+    'dcv': 'cvt/dcv_command',
+    'clock': '/clock',
+    'diagnostics': '/diagnostics',
+}
+
+
+# ------------------------------------------------------------------- time
+def tick_time(k, dt):
+    """Start time of tick ``k`` [s], on the ns grid (as ControllerSet.tick_time)."""
+    return round(k * dt, 9)
+
+
+def stamp(t):
+    """``builtin_interfaces/Time`` of a simulated time ``t`` [s] (ns-rounded)."""
+    ns = int(round(t * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def stamp_seconds(time_msg):
+    """Seconds of a ``builtin_interfaces/Time``."""
+    return time_msg.sec + time_msg.nanosec * 1e-9
+
+
+def is_tick_start(state_msg, dt):
+    """True if a PlantState message is the state at the start of its tick."""
+    return abs(state_msg.sim_time_s - state_msg.tick * dt) < 1e-6
+
+
+# ------------------------------------------------------------- parameters
+class StartupError(RuntimeError):
+    """A node cannot start: a parameter is invalid, a file is missing, ... (one line)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ParamSpec:
+    """One parameter: name, default (its type is the parameter's type) and rules.
+
+    ``lo``/``hi``: inclusive numeric range (a FloatingPointRange or
+    IntegerRange in the descriptor); ``choices``: allowed words for a string,
+    or for each element of a string array; ``unit`` goes into the description.
+    """
+
+    name: str
+    default: object
+    description: str
+    lo: float = None
+    hi: float = None
+    choices: tuple = None
+    unit: str = ''
+    read_only: bool = True
+
+    @property
+    def type(self):
+        d = self.default
+        if isinstance(d, bool):
+            return ParameterType.PARAMETER_BOOL
+        if isinstance(d, int):
+            return ParameterType.PARAMETER_INTEGER
+        if isinstance(d, float):
+            return ParameterType.PARAMETER_DOUBLE
+        if isinstance(d, str):
+            return ParameterType.PARAMETER_STRING
+        if isinstance(d, (list, tuple)):
+            if d and all(isinstance(v, str) for v in d):
+                return ParameterType.PARAMETER_STRING_ARRAY
+            if d and all(isinstance(v, float) for v in d):
+                return ParameterType.PARAMETER_DOUBLE_ARRAY
+            if d and all(isinstance(v, int) and not isinstance(v, bool) for v in d):
+                return ParameterType.PARAMETER_INTEGER_ARRAY
+        raise TypeError(f'parameter {self.name}: unsupported default {d!r}')
+
+    def descriptor(self):
+        text = self.description
+        if self.unit:
+            text += f' [{self.unit}]'
+        if self.choices:
+            text += f' (one of: {", ".join(self.choices)})'
+        desc = ParameterDescriptor(name=self.name, type=self.type, description=text,
+                                   read_only=self.read_only)
+        finite = [v for v in (self.lo, self.hi) if v is not None and math.isfinite(v)]
+        if self.lo is not None and self.hi is not None and len(finite) == 2:
+            if self.type == ParameterType.PARAMETER_INTEGER:
+                desc.integer_range = [IntegerRange(from_value=int(self.lo),
+                                                   to_value=int(self.hi), step=0)]
+            elif self.type == ParameterType.PARAMETER_DOUBLE:
+                desc.floating_point_range = [FloatingPointRange(
+                    from_value=float(self.lo), to_value=float(self.hi), step=0.0)]
+        rules = []
+        if self.lo is not None or self.hi is not None:
+            rules.append(f'range [{_g(self.lo, "-inf")}, {_g(self.hi, "inf")}]')
+        if rules:
+            desc.additional_constraints = '; '.join(rules)
+        return desc
+
+
+def _g(v, default):
+    return default if v is None else f'{v:g}'
+
+
+_TYPE_WORDS = {
+    ParameterType.PARAMETER_BOOL: 'true or false',
+    ParameterType.PARAMETER_INTEGER: 'an integer',
+    ParameterType.PARAMETER_DOUBLE: 'a float (write 5.0, not 5)',
+    ParameterType.PARAMETER_STRING: 'a string',
+    ParameterType.PARAMETER_STRING_ARRAY: 'a list of strings',
+    ParameterType.PARAMETER_DOUBLE_ARRAY: 'a list of floats',
+    ParameterType.PARAMETER_INTEGER_ARRAY: 'a list of integers',
+}
+
+
+def declare_parameters(node, specs):
+    """Declare ``specs`` on ``node``; return ``{name: value}``; StartupError on a bad one."""
+    from rclpy.exceptions import (InvalidParameterTypeException,
+                                  InvalidParameterValueException, ParameterException)
+
+    fqn = node.get_fully_qualified_name()
+    values = {}
+    for spec in specs:
+        where = f'parameter {spec.name} of {fqn}'
+        override = node._parameter_overrides.get(spec.name)
+        try:
+            value = node.declare_parameter(spec.name, spec.default, spec.descriptor()).value
+        except InvalidParameterTypeException:
+            got = override.value if override is not None else '?'
+            raise StartupError(f'{where} must be {_TYPE_WORDS.get(spec.type, spec.type)}, '
+                               f'got {got!r}') from None
+        except InvalidParameterValueException:
+            got = override.value if override is not None else spec.default
+            raise StartupError(f'{where} = {got!r} is outside [{_g(spec.lo, "-inf")}, '
+                               f'{_g(spec.hi, "inf")}]'
+                               + (f' {spec.unit}' if spec.unit else '')) from None
+        except ParameterException as exc:
+            raise StartupError(f'{where}: {exc}') from None
+        if isinstance(value, float) and not math.isfinite(value):
+            raise StartupError(f'{where} is not finite ({value!r})')
+        for v in (value if isinstance(value, (list, tuple)) else [value]):
+            if isinstance(v, float) and spec.type == ParameterType.PARAMETER_DOUBLE_ARRAY:
+                if not math.isfinite(v):
+                    raise StartupError(f'{where} holds a value that is not finite ({v!r})')
+            if spec.choices and v not in spec.choices:
+                raise StartupError(f'{where} = {v!r} is not one of: {", ".join(spec.choices)}')
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                if (spec.lo is not None and v < spec.lo) or (spec.hi is not None and v > spec.hi):
+                    raise StartupError(f'{where} = {v!r} is outside [{_g(spec.lo, "-inf")}, '
+                                       f'{_g(spec.hi, "inf")}]'
+                                       + (f' {spec.unit}' if spec.unit else ''))
+        if isinstance(value, (list, tuple)):
+            value = list(value)
+        values[spec.name] = value
+    return values
+
+
+def use_sim_time(node):
+    """The node's ``use_sim_time`` (declared by rclpy itself)."""
+    return bool(node.get_parameter('use_sim_time').value)
+
+
+# --------------------------------------------------------------- running
+def _watch_parent(node):
+    """Exit when the graph runner that started us is gone (set PARENT_PID_ENV)."""
+    want = os.environ.get(PARENT_PID_ENV)
+    if not want:
+        return None
+    try:
+        want = int(want)
+    except ValueError:
+        return None
+    from rclpy.clock import Clock, ClockType
+
+    def check():
+        if os.getppid() != want:
+            node.get_logger().warning('the graph runner that started this node is gone; '
+                                      'exiting')
+            node.exit_code = EXIT_OK
+    return node.create_timer(1.0, check, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+
+def run_node(factory, args=None, name='node'):
+    """Init rclpy, build the node with ``factory()``, spin it; return the exit status.
+
+    The node may set ``exit_code`` (not None) to end the spin. A
+    :class:`StartupError` from ``factory`` is logged as one FATAL line and
+    gives status 2. Ctrl-C (SIGINT) and an external shutdown end it with 0.
+    """
+    rclpy.init(args=args)
+    node = None
+    code = EXIT_OK
+    executor = SingleThreadedExecutor()
+    try:
+        try:
+            node = factory()
+        except StartupError as exc:
+            rclpy.logging.get_logger(name).fatal(' '.join(str(exc).split()))
+            return EXIT_STARTUP_ERROR
+        if getattr(node, 'exit_code', None) is None:
+            node.exit_code = None
+        _watch_parent(node)
+        executor.add_node(node)
+        while rclpy.ok() and node.exit_code is None:
+            executor.spin_once(timeout_sec=0.5)
+        if node.exit_code is not None:
+            code = node.exit_code
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown(timeout_sec=0.5)
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

@@ -1,0 +1,205 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""What the three controller nodes share: parameters from the control dataclasses, a tick loop.
+
+A controller node subscribes to ``plant/state`` and to the per-tick inputs it
+needs (``driver/input``, ``driver/throttle``, ``clutch/gear_status``), keyed
+by ``tick``. When everything of tick k has arrived (in any order) it steps
+its controller class once, with t_k = k * dt and the observation taken from
+the tick-start state, and publishes its command(s) stamped tick k. The state
+samples between ticks are ignored.
+
+* A repeated tick (the plant re-sends a tick's state while it waits) is
+  answered with the message(s) already sent for it; the controller is never
+  stepped twice for one tick, so its timers stay those of the offline run.
+* A tick before the last one means the plant started again: the controller is
+  reset first (and says so).
+* Ticks may be skipped (the plant holds a silent node's command and goes on):
+  the controller steps on the next tick it sees, as a restarted node does.
+
+Parameters: every field of the controller's dataclass in
+:mod:`icepowertrain_ros.control.params` becomes a read-only ROS parameter of
+the same name, with its type and range in the descriptor; the defaults are the
+values of the installed ``config/controllers.yaml``, which is also the
+``--params-file`` the graph passes. The dataclass validation (consistency of
+bounds, ...) runs on the declared values; its message names the parameter.
+"""
+import dataclasses
+import math
+
+from rclpy.node import Node
+
+from icepowertrain_ros.control.observation import GearMode, OBSERVATION_FIELDS
+from icepowertrain_ros.control.params import ControllerParamError, load_controller_params
+from icepowertrain_ros.nodes import common as C
+from icepowertrain_ros.nodes.common import ParamSpec, StartupError
+
+__all__ = ['TickControllerNode', 'controller_param_specs', 'observation_from_state',
+           'gear_of']
+
+_UNITS = (('_s', 's'), ('_v', 'V'), ('_m', 'm'), ('_pa', 'Pa'), ('_rad', 'rad'))
+
+
+def _unit(name):
+    for suffix, unit in _UNITS:
+        if name.endswith(suffix):
+            return unit
+    return ''
+
+
+def controller_param_specs(cls, defaults):
+    """ParamSpecs of a control params dataclass (``CvtParams`` ...), defaults from ``defaults``."""
+    specs = []
+    for f in dataclasses.fields(cls):
+        meta = f.metadata
+        default = getattr(defaults, f.name)
+        lo, hi = meta.get('lo'), meta.get('hi')
+        lo = lo if lo is not None and math.isfinite(lo) else None
+        hi = hi if hi is not None and math.isfinite(hi) else None
+        kind = meta.get('kind')
+        if kind == 'ratios':
+            default = [float(v) for v in default]
+            lo = hi = None   # checked element-wise by the dataclass
+        elif kind == 'bool':
+            lo = hi = None
+        desc = f'{cls.NODE} parameter {f.name} (source: config/controllers.yaml)'
+        if meta.get('lo_open') or meta.get('hi_open'):
+            desc += '; an open bound of the range is excluded'
+        specs.append(ParamSpec(f.name, default, desc, lo=lo, hi=hi, unit=_unit(f.name)))
+    return specs
+
+
+def observation_from_state(msg):
+    """The PlantObservation mapping of a PlantState message (field names are shared)."""
+    return {name: getattr(msg, name) for name in OBSERVATION_FIELDS}
+
+
+def gear_of(value, default=None):
+    """A GearMode from a message's uint8; an unknown number gives ``default``."""
+    try:
+        return GearMode(int(value))
+    except ValueError:
+        return default
+
+
+class TickControllerNode(Node):
+    """Base of the controller nodes (module doc).
+
+    Subclasses set ``NODE_NAME``, ``PARAMS_ATTR`` (attribute of
+    ControllerParams: 'cvt', 'tcc', 'sequencer'), ``NEEDS`` (subset of
+    'driver_input', 'throttle', 'gear_status'), and implement
+    :meth:`make_controller` and :meth:`compute` (returns ``[(publisher, msg)]``).
+    """
+
+    NODE_NAME = ''
+    PARAMS_ATTR = ''
+    NEEDS = ()
+    EXTRA_PARAMS = ()
+
+    def __init__(self, **node_kwargs):
+        super().__init__(self.NODE_NAME, **node_kwargs)
+        self.exit_code = None
+        try:
+            defaults = load_controller_params()
+        except (ControllerParamError, FileNotFoundError) as exc:
+            raise StartupError(' '.join(str(exc).split())) from None
+        cls = type(getattr(defaults, self.PARAMS_ATTR))
+        specs = controller_param_specs(cls, getattr(defaults, self.PARAMS_ATTR))
+        values = C.declare_parameters(self, specs + list(self.EXTRA_PARAMS))
+        own = {s.name: values[s.name] for s in specs}
+        for s in specs:   # the dataclass wants tuples for the ratio lists
+            if isinstance(own[s.name], list):
+                own[s.name] = tuple(own[s.name])
+        try:
+            self.params = cls.from_ros_parameters(
+                own, where=f'parameters of {self.get_fully_qualified_name()}')
+        except ControllerParamError as exc:
+            raise StartupError(' '.join(str(exc).split())) from None
+        self.extra = {s.name: values[s.name] for s in self.EXTRA_PARAMS}
+        self.dt = self.params.control_period_s
+        self.controller = self.make_controller()
+        self._pending = {}
+        self.last_tick = None
+        self._sent = []
+        self.steps = 0
+        self._init_ros()
+        self.get_logger().info(
+            f'{self.NODE_NAME} ready: tick {self.dt:g} s, acts on plant/state with '
+            + ', '.join(self.NEEDS) + ' of the same tick')
+
+    # ------------------------------------------------------------ subclass
+    def make_controller(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def compute(self, k, t, obs, inputs):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # ----------------------------------------------------------------- ROS
+    def _init_ros(self):
+        from icepowertrain_msgs.msg import DriverInput, GearStatus, PlantState, ThrottleCommand
+
+        T = C.TOPICS
+        self._subs = [self.create_subscription(PlantState, T['state'], self._on_state,
+                                               C.STATE_SUBSCRIPTION_QOS, **C.quiet_sub())]
+        types = {'driver_input': DriverInput, 'throttle': ThrottleCommand,
+                 'gear_status': GearStatus}
+        for need in self.NEEDS:
+            self._subs.append(self.create_subscription(
+                types[need], T[need], (lambda m, n=need: self._on_input(n, m)), C.COMMAND_QOS,
+                **C.quiet_sub()))
+
+    def _on_state(self, msg):
+        if not C.is_tick_start(msg, self.dt):
+            return
+        k = int(msg.tick)
+        if self.last_tick is not None:
+            if k == self.last_tick:
+                self._republish()
+                return
+            if k < self.last_tick:
+                self.get_logger().info(f'tick {k} after tick {self.last_tick}: the plant started '
+                                       'again; resetting the controller')
+                self.controller.reset()
+                self.last_tick = None
+                self._pending = {j: v for j, v in self._pending.items() if j <= k}
+        self._pending.setdefault(k, {})['state'] = msg
+        self._try(k)
+
+    def _on_input(self, name, msg):
+        k = int(msg.tick)
+        self._pending.setdefault(k, {})[name] = msg   # an old tick's is pruned later
+        self._try(k)
+
+    def _try(self, k):
+        have = self._pending.get(k, {})
+        if 'state' not in have or any(n not in have for n in self.NEEDS):
+            self._prune(k)
+            return
+        if self.last_tick is not None and k <= self.last_tick:
+            return
+        state = have['state']
+        t = C.tick_time(k, self.dt)
+        try:
+            out = self.compute(k, t, observation_from_state(state), have)
+        except ValueError as exc:   # e.g. a non-finite observation field
+            self.get_logger().error(f'tick {k}: cannot step the controller: {exc}',
+                                    throttle_duration_sec=1.0)
+            return
+        self.steps += 1
+        self.last_tick = k
+        self._sent = []
+        for pub, m in out:
+            m.tick = k
+            m.header.stamp = state.header.stamp
+            pub.publish(m)
+            self._sent.append((pub, m))
+        self._pending = {j: v for j, v in self._pending.items() if j > k}
+
+    def _prune(self, k):
+        if len(self._pending) > 50:
+            keep = sorted(self._pending)[-20:]
+            self._pending = {j: self._pending[j] for j in keep}
+
+    def _republish(self):
+        for pub, m in self._sent:
+            pub.publish(m)

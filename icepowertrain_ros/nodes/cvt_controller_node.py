@@ -1,0 +1,54 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""``cvt_controller``: the rule-based CVT controller of paper Section X, per tick.
+
+Wraps :class:`~icepowertrain_ros.control.cvt_rules.CvtController`.
+Subscribes to ``plant/state`` and ``clutch/gear_status`` (the effective gear
+mode of the same tick); for each tick k publishes ``cvt/dcv_command``.
+Parameters: the ``cvt_controller`` block of ``config/controllers.yaml``, plus
+``enabled`` (false keeps every DCV solenoid off for the whole run, as the
+stop-and-go case study does: ``cvt_controller_enabled: false`` in its
+scenario file; the graph runner and the launch file set it from the scenario).
+"""
+from icepowertrain_msgs.msg import DcvCommand
+
+from icepowertrain_ros.control.cvt_rules import CvtController
+from icepowertrain_ros.control.observation import GearMode, PlantObservation
+from icepowertrain_ros.nodes import common as C
+from icepowertrain_ros.nodes.common import ParamSpec
+from icepowertrain_ros.nodes.controller_base import gear_of, TickControllerNode
+
+__all__ = ['CvtControllerNode', 'main']
+
+
+class CvtControllerNode(TickControllerNode):
+    """The CVT controller node (module doc)."""
+
+    NODE_NAME = 'cvt_controller'
+    PARAMS_ATTR = 'cvt'
+    NEEDS = ('gear_status',)
+    EXTRA_PARAMS = (ParamSpec('enabled', True, 'false: all DCV solenoids off for the whole run '
+                              '(the scenario\'s cvt_controller_enabled)'),)
+
+    def make_controller(self):
+        self.pub_dcv = self.create_publisher(DcvCommand, C.TOPICS['dcv'], C.COMMAND_QOS,
+                                             **C.quiet_pub())
+        return CvtController(self.params, enabled=self.extra['enabled'])
+
+    def compute(self, k, t, obs, inputs):
+        gear = gear_of(inputs['gear_status'].effective_gear, GearMode.NEUTRAL)
+        v = self.controller.step(t, PlantObservation.from_mapping(obs), gear)
+        return [(self.pub_dcv, DcvCommand(
+            primary_left_voltage_v=v.primary_left_v, primary_right_voltage_v=v.primary_right_v,
+            secondary_left_voltage_v=v.secondary_left_v,
+            secondary_right_voltage_v=v.secondary_right_v))]
+
+
+def main(args=None):
+    """Console script ``cvt_controller``."""
+    return C.run_node(CvtControllerNode, args, 'cvt_controller')
+
+
+if __name__ == '__main__':
+    import sys
+    sys.exit(main())

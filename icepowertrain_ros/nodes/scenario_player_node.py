@@ -1,0 +1,103 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""``scenario_player``: the driver of a case study, by plant time.
+
+Publishes, for every control tick k, ``driver/input`` (DriverInput: brake
+pedal force, gear request) and then ``driver/throttle`` (ThrottleCommand:
+engine actuator voltage), stamped t_k, sampled from a driver source
+(:mod:`icepowertrain_ros.nodes.driver_sources`: ``source:=file`` a scenario
+YAML, ``source:=bag`` a scenario bag or a recorded run). The tick comes from
+``/clock``, which the plant publishes at the start of every tick (the player
+subscribes RELIABLE, so no tick is missed; a repeated ``/clock`` gets the same
+messages again). With ``lookahead_ticks`` (default 1) the next tick's
+messages go out with them: the scenario is open loop, so the plant and the
+controllers have tick k+1's driver inputs before tick k+1 starts and only wait
+for the controllers (one hop less per tick). ``use_sim_time`` is true in the
+graph. After the scenario's end the last values are held.
+
+Parameters: ``source`` (file | bag), ``scenario`` (name or path),
+``control_period_s``, ``lookahead_ticks``. An unknown scenario or bag stops the node at start-up
+with one line naming the parameter (exit status 2).
+"""
+from icepowertrain_msgs.msg import DriverInput, ThrottleCommand
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from icepowertrain_ros.nodes import common as C
+from icepowertrain_ros.nodes.common import ParamSpec, StartupError
+from icepowertrain_ros.nodes.driver_sources import open_source, SOURCES, SourceError
+
+__all__ = ['ScenarioPlayerNode', 'main', 'PLAYER_PARAMS']
+
+PLAYER_PARAMS = (
+    ParamSpec('source', 'file', 'where the driver inputs come from', choices=tuple(SOURCES)),
+    ParamSpec('scenario', 'traffic', 'scenario name or path (file: config/scenarios/<name>.yaml;'
+              ' bag: bags/<name> or a bag folder)'),
+    ParamSpec('control_period_s', 0.1, 'control tick length', lo=0.001, hi=10.0, unit='s'),
+    ParamSpec('lookahead_ticks', 1, 'also publish the next tick(s) on each /clock, so that the '
+              'driver inputs are there before the tick starts (0: strictly on /clock)',
+              lo=0, hi=10),
+)
+
+
+class ScenarioPlayerNode(Node):
+    """The scenario player node (module doc)."""
+
+    def __init__(self, **node_kwargs):
+        super().__init__('scenario_player', **node_kwargs)
+        self.exit_code = None
+        p = C.declare_parameters(self, PLAYER_PARAMS)
+        self.dt = p['control_period_s']
+        try:
+            self.source = open_source(p['source'], p['scenario'], self.dt)
+        except SourceError as exc:
+            raise StartupError(f'parameter scenario of {self.get_fully_qualified_name()} '
+                               f'(source {p["source"]}): {exc}') from None
+        self.pub_input = self.create_publisher(DriverInput, C.TOPICS['driver_input'],
+                                               C.COMMAND_QOS, **C.quiet_pub())
+        self.pub_throttle = self.create_publisher(ThrottleCommand, C.TOPICS['throttle'],
+                                                  C.COMMAND_QOS, **C.quiet_pub())
+        self._sub = self.create_subscription(Clock, C.TOPICS['clock'], self._on_clock,
+                                             C.CLOCK_QOS, **C.quiet_sub())
+        self.lookahead = p['lookahead_ticks']
+        self.last_tick = None        # highest tick published
+        self._last_clock = None
+        self.get_logger().info(
+            f'playing {self.source.kind} {self.source.name!r} ({self.source.where}, '
+            f'{self.source.duration_s:g} s)')
+
+    def _on_clock(self, msg):
+        t = C.stamp_seconds(msg.clock)
+        k = int(round(t / self.dt))
+        if abs(k * self.dt - t) > 1e-6 or k < 0:
+            return   # not a tick start (another clock source?)
+        if self._last_clock is not None and k < self._last_clock:
+            self.last_tick = None            # the plant started again
+        repeat = k == self._last_clock       # the plant re-sends: something was lost
+        for j in range(k, k + 1 + self.lookahead):
+            if repeat or self.last_tick is None or j > self.last_tick:
+                self.publish_tick(j)
+        self._last_clock = k
+
+    def publish_tick(self, k):
+        """Publish the driver input and throttle command of tick ``k`` (stamped t_k)."""
+        d = self.source.sample_tick(k)
+        stamp = C.stamp(C.tick_time(k, self.dt))
+        di = DriverInput(tick=k, brake_force_n=float(d.brake_force_n),
+                         gear_request=int(d.gear_request))
+        di.header.stamp = stamp
+        th = ThrottleCommand(tick=k, voltage_v=float(d.throttle_voltage_v))
+        th.header.stamp = stamp
+        self.pub_input.publish(di)
+        self.pub_throttle.publish(th)
+        self.last_tick = k if self.last_tick is None else max(self.last_tick, k)
+
+
+def main(args=None):
+    """Console script ``scenario_player``."""
+    return C.run_node(ScenarioPlayerNode, args, 'scenario_player')
+
+
+if __name__ == '__main__':
+    import sys
+    sys.exit(main())

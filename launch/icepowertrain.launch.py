@@ -1,0 +1,124 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""Launch one vehicle's node graph on a ROS 2 Jazzy install (what ``icepowertrain graph`` does).
+
+    ros2 launch icepowertrain_ros icepowertrain.launch.py scenario:=stop_and_go
+    ros2 launch icepowertrain_ros icepowertrain.launch.py scenario:=traffic duration:=15.0 \\
+        namespace:=vehicle_1 private_clock:=true mode:=realtime
+
+Arguments: ``scenario`` (a case study name, a scenario .yaml path, ``bag:NAME``
+or a bag folder), ``duration`` (simulated s; empty = the scenario's), ``namespace``
+(default ``vehicle``), ``mode`` (lockstep | realtime), ``rate`` (real-time
+factor in realtime mode), ``sample_dt`` (plant/state sample step, s),
+``on_timeout`` (hold | stop), ``private_clock`` (remap /clock into the
+namespace, for several vehicles in one domain), ``record`` (auto | true |
+false: start the recorder node, when the package has one).
+
+Every node gets its block of ``config/graph.yaml`` / ``config/controllers.yaml``
+(passed as dictionaries, so they apply in any namespace), the scenario's
+settings, and ``use_sim_time: true`` (all but the plant, which publishes
+/clock). The controllers' ``plant/state`` is remapped to ``plant/tick_state``
+(one state per tick, with the lockstep re-sends). The launch ends when the
+plant exits (end of the scenario, a solver error, a lockstep stop).
+
+``launch`` and ``launch_ros`` are imported here only: they are not on PyPI, so
+this file is not run in the project's own environment (``icepowertrain graph``
+starts the same processes there).
+"""
+import importlib.util
+import os
+
+import yaml
+
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument, OpaqueFunction, RegisterEventHandler, Shutdown
+from launch.event_handlers import OnProcessExit
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+PACKAGE = 'icepowertrain_ros'
+CONTROLLERS = ('clutch_sequencer', 'tcc_controller', 'cvt_controller')
+ARGUMENTS = (
+    ('scenario', 'traffic', 'case study name, scenario .yaml path, bag:NAME or bag folder'),
+    ('duration', '', "simulated seconds (empty: the scenario's duration)"),
+    ('namespace', 'vehicle', 'namespace of the vehicle'),
+    ('mode', 'lockstep', 'lockstep or realtime'),
+    ('rate', '1.0', 'real-time factor in realtime mode'),
+    ('sample_dt', '0.01', 'plant/state sample step [s], dividing 0.1'),
+    ('on_timeout', 'hold', 'lockstep: hold or stop when a command source is silent'),
+    ('private_clock', 'false', 'remap /clock to <namespace>/clock'),
+    ('record', 'auto', 'auto, true or false: start the recorder node'),
+)
+
+
+def _config_dir():
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return os.path.join(get_package_share_directory(PACKAGE), 'config')
+    except Exception:  # noqa: BLE001 - a source checkout without an install
+        return os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                            'config')
+
+
+def _blocks(path):
+    """``{node name: ros__parameters}`` of a parameter file (``/**/plant`` -> ``plant``)."""
+    with open(path) as fh:
+        data = yaml.safe_load(fh) or {}
+    return {str(k).rstrip('/').split('/')[-1]: v['ros__parameters'] for k, v in data.items()}
+
+
+def _bool(text):
+    return str(text).strip().lower() in ('1', 'true', 'yes', 'on')
+
+
+def _setup(context):
+    from icepowertrain_ros.nodes.driver_sources import open_source
+
+    arg = {name: LaunchConfiguration(name).perform(context) for name, _d, _h in ARGUMENTS}
+    spec, kind = arg['scenario'], 'file'
+    if spec.startswith('bag:'):
+        kind, spec = 'bag', spec[4:]
+    elif os.path.isdir(spec) or spec.endswith('.mcap'):
+        kind = 'bag'
+    source = open_source(kind, spec)
+    duration = float(arg['duration']) if arg['duration'] else float(source.duration_s)
+    ns = '/' + arg['namespace'].strip('/')
+    cfg = _config_dir()
+    graph = _blocks(os.path.join(cfg, 'graph.yaml'))
+    ctl = _blocks(os.path.join(cfg, 'controllers.yaml'))
+    remaps = [('/clock', f'{ns}/clock')] if _bool(arg['private_clock']) else []
+    record = (importlib.util.find_spec('icepowertrain_ros.nodes.recorder_node') is not None
+              if arg['record'] == 'auto' else _bool(arg['record']))
+
+    def node(name, params, extra_remaps=()):
+        return Node(package=PACKAGE, executable=name, name=name, namespace=ns,
+                    parameters=params, remappings=remaps + list(extra_remaps),
+                    output='screen', emulate_tty=True)
+
+    subs = ['plant/applied_inputs:1', 'plant/state:1'] if record else []
+    plant = node('plant', [graph['plant'], {
+        'duration_s': duration, 'mode': arg['mode'], 'sample_dt_s': float(arg['sample_dt']),
+        'realtime.real_time_factor': float(arg['rate']),
+        'lockstep.on_timeout': arg['on_timeout'],
+        'startup_wait_for_subscribers': ','.join(subs)}])
+    actions = [plant]
+    for name in CONTROLLERS:
+        extra = {'use_sim_time': True}
+        if name == 'cvt_controller':
+            extra['enabled'] = bool(source.cvt_controller_enabled)
+        actions.append(node(name, [ctl[name], extra], [('plant/state', 'plant/tick_state')]))
+    actions.append(node('scenario_player', [graph['scenario_player'], {
+        'use_sim_time': True, 'source': kind, 'scenario': spec}]))
+    if record:
+        actions.append(node('recorder', [{'use_sim_time': True, 'scenario': source.name}]))
+    actions.append(RegisterEventHandler(OnProcessExit(
+        target_action=plant, on_exit=[Shutdown(reason='the plant has ended the run')])))
+    return actions
+
+
+def generate_launch_description():
+    """The launch description: the arguments, then the nodes (built at launch time)."""
+    return LaunchDescription(
+        [DeclareLaunchArgument(name, default_value=default, description=help_)
+         for name, default, help_ in ARGUMENTS]
+        + [OpaqueFunction(function=_setup)])

@@ -1,0 +1,112 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""``icepowertrain graph``: the whole graph, one process per node, on a short scenario.
+
+The lockstep run's whole state history (every 0.01 s sample, the outputs, the
+modes, the applied inputs and the events, as decoded from the topics) must
+equal the offline runner's for the same scenario and duration.
+"""
+import re
+
+import numpy as np
+import pytest
+
+from _nodes_util import assert_equals_offline, run_cli, warm_model
+
+from icepowertrain_ros.graph import Graph, GraphOptions, NODE_MODULES, recorder_available
+
+SCENARIO, DURATION = 'stop_and_go', 8.0
+
+
+@pytest.fixture(scope='module')
+def graph_run(tmp_path_factory):
+    warm_model()
+    out = tmp_path_factory.mktemp('graph')
+    hist = out / 'history.npz'
+    res = run_cli(['graph', SCENARIO, '--duration', str(DURATION), '--no-record',
+                   '--out', str(out / 'run'), '--save-history', str(hist)], timeout=55)
+    return res, out, hist
+
+
+@pytest.mark.timeout(60)
+def test_the_graph_runs_the_scenario_and_exits_cleanly(graph_run):
+    res, out, _hist = graph_run
+    assert res.returncode == 0, res.stdout + res.stderr
+    first = res.stdout.splitlines()[0]
+    assert re.match(rf'{SCENARIO}: complete: {DURATION:.1f} s simulated in [0-9.]+ s wall '
+                    r'\([0-9.]+x real time\), 80 ticks', first), res.stdout + res.stderr
+    # every node stopped by SIGINT on its own (exit 0), none needed SIGTERM/SIGKILL
+    nodes = re.search(r'nodes: (.*)', res.stdout).group(1)
+    for name in NODE_MODULES:
+        assert f'{name} 0 (ok)' in nodes, nodes
+    assert '0 lockstep timeouts' in res.stdout
+    for name in NODE_MODULES:
+        assert (out / 'run' / 'logs' / f'{name}.log').is_file()
+    assert 'run complete: 80 ticks' in (out / 'run' / 'logs' / 'plant.log').read_text()
+
+
+def test_lockstep_history_equals_the_offline_run(graph_run):
+    res, _out, hist = graph_run
+    assert res.returncode == 0, res.stdout + res.stderr
+    h = np.load(hist, allow_pickle=True)
+    h = {k: h[k] for k in h.files}
+    assert (h['clamped_mask'] == 0).all()
+    assert_equals_offline(h, SCENARIO, DURATION)
+
+
+def test_the_node_command_lines(tmp_path):
+    g = Graph(GraphOptions(scenario='stop_and_go', duration_s=3.0, namespace='/vehicle_2',
+                           private_clock=True, out_dir=str(tmp_path), record=False))
+    g.prepare()
+    plant = g.command('plant')
+    assert plant[0].endswith('/bin/plant') and plant[1] == '--ros-args'
+    assert plant[plant.index('-r') + 1] == '__ns:=/vehicle_2'
+    assert '/clock:=/vehicle_2/clock' in plant
+    assert 'duration_s:=3.0' in plant and 'use_sim_time:=true' not in plant
+    cvt = g.command('cvt_controller')
+    assert 'enabled:=false' in cvt            # stop_and_go: no DCV inputs (XII-B1)
+    assert 'use_sim_time:=true' in cvt
+    assert 'plant/state:=plant/tick_state' in cvt    # one state per tick with 0.01 s samples
+    player = g.command('scenario_player')
+    assert 'scenario:=stop_and_go' in player and 'source:=file' in player
+    text = (tmp_path / 'params' / 'controllers.yaml').read_text()
+    assert '/**/cvt_controller:' in text and '/**/clutch_sequencer:' in text
+
+
+def test_the_recorder_is_started_when_it_exists(tmp_path):
+    g = Graph(GraphOptions(scenario='stop_and_go', out_dir=str(tmp_path)))
+    assert ('recorder' in g.node_names) == recorder_available()
+    if recorder_available():
+        g.prepare()
+        rec = g.command('recorder')
+        assert f'output_path:={(tmp_path / "bag").resolve()}' in rec
+        assert 'use_sim_time:=true' in rec
+
+
+@pytest.mark.timeout(30)
+def test_an_unknown_scenario_is_a_usage_error():
+    res = run_cli(['graph', 'no_such_case'], timeout=25)
+    assert res.returncode == 2
+    assert "unknown scenario 'no_such_case'" in res.stderr
+
+
+@pytest.mark.timeout(60)
+def test_the_recorders_bag_equals_the_offline_run(tmp_path):
+    """With the recorder node (when it exists) the run's bag holds the offline run's history."""
+    if not recorder_available():
+        pytest.skip('no recorder node (icepowertrain_ros.nodes.recorder_node)')
+    from icepowertrain_ros.io.runlog import read_run
+    from icepowertrain_ros.runner.offline import run_offline
+
+    warm_model()
+    duration = 4.0
+    res = run_cli(['graph', SCENARIO, '--duration', str(duration), '--out',
+                   str(tmp_path / 'run')], timeout=55)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert 'recorder 0 (ok)' in res.stdout, res.stdout
+    bag = read_run(tmp_path / 'run' / 'bag')
+    rec = run_offline(SCENARIO, duration_s=duration, sample_dt=0.01)
+    assert bag.status == 'complete' and not bag.truncated
+    np.testing.assert_array_equal(bag.t, rec.t)
+    np.testing.assert_array_equal(bag.x, rec.x)
+    np.testing.assert_array_equal(bag.u, rec.u)
