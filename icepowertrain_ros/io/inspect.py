@@ -94,20 +94,8 @@ class BagContents:
 
 
 def _metadata(folder):
-    if folder is None:
-        return None
-    f = Path(folder) / 'metadata.yaml'
-    if not f.is_file():
-        return None
-    import yaml
-    try:
-        data = yaml.safe_load(f.read_text(encoding='utf-8'))
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise ValueError(f'{f}: not a rosbag2 metadata file ({type(exc).__name__})') from None
-    info = data.get('rosbag2_bagfile_information') if isinstance(data, dict) else None
-    if not isinstance(info, dict):
-        raise ValueError(f'{f}: not a rosbag2 metadata file (no rosbag2_bagfile_information)')
-    return info
+    from icepowertrain_ros.io.runlog import read_metadata
+    return None if folder is None else read_metadata(folder)
 
 
 def read_bag(path):

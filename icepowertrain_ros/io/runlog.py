@@ -331,7 +331,7 @@ def find_bag(path):
         return (p.parent if (p.parent / 'metadata.yaml').is_file() else None), p
     if (p / 'bag').is_dir() and not (p / 'metadata.yaml').exists():
         p = p / 'bag'
-    meta = _metadata(p)
+    meta = read_metadata(p)
     if meta is not None:
         storage = meta.get('storage_identifier', 'mcap')
         if storage != 'mcap':
@@ -347,7 +347,8 @@ def find_bag(path):
     return p, files[0]
 
 
-def _metadata(folder):
+def read_metadata(folder):
+    """The ``rosbag2_bagfile_information`` of a bag folder, None without metadata.yaml."""
     f = Path(folder) / 'metadata.yaml'
     if not f.is_file():
         return None
@@ -391,7 +392,7 @@ def read_run(path):
     from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
     folder, mcap_file = find_bag(path)
-    meta = _metadata(folder) if folder is not None else None
+    meta = read_metadata(folder) if folder is not None else None
     with open(mcap_file, 'rb') as f:
         if f.read(len(_MCAP_MAGIC)) != _MCAP_MAGIC:
             raise ValueError(f'{mcap_file}: not an MCAP file')
