@@ -66,12 +66,9 @@ def _coil_field(name):
     )[name]
 
 
-@register_group
 @dataclasses.dataclass(frozen=True)
-class OnOffSolenoidParams(ParamGroup):
-    """One parameter set shared by all six clutch on/off solenoid valves."""
-
-    SECTION = 'onoff_solenoid'
+class _CoilParams(ParamGroup):
+    """The coil of [26] (Vaughan & Gamble), common to both solenoid kinds."""
 
     coil_resistance: float = _coil_field('coil_resistance')
     flux_current_linear: float = _coil_field('flux_current_linear')
@@ -79,6 +76,14 @@ class OnOffSolenoidParams(ParamGroup):
     force_coefficient_2: float = _coil_field('force_coefficient_2')
     force_coefficient_4: float = _coil_field('force_coefficient_4')
     force_coefficient_6: float = _coil_field('force_coefficient_6')
+
+
+@register_group
+@dataclasses.dataclass(frozen=True)
+class OnOffSolenoidParams(_CoilParams):
+    """One parameter set shared by all six clutch on/off solenoid valves."""
+
+    SECTION = 'onoff_solenoid'
     stroke: float = param('m', lo=1e-5, hi=1e-2, doc='s_max: armature / poppet stroke')
     return_spring_rate: float = param('N/m', lo=1.0, hi=1e7, doc='k: return spring rate')
     return_spring_preload: float = param(
@@ -100,17 +105,10 @@ class OnOffSolenoidParams(ParamGroup):
 
 @register_group
 @dataclasses.dataclass(frozen=True)
-class DcvSolenoidParams(ParamGroup):
+class DcvSolenoidParams(_CoilParams):
     """One parameter set shared by the four DCV proportional solenoids."""
 
     SECTION = 'dcv_solenoid'
-
-    coil_resistance: float = _coil_field('coil_resistance')
-    flux_current_linear: float = _coil_field('flux_current_linear')
-    flux_current_cubic: float = _coil_field('flux_current_cubic')
-    force_coefficient_2: float = _coil_field('force_coefficient_2')
-    force_coefficient_4: float = _coil_field('force_coefficient_4')
-    force_coefficient_6: float = _coil_field('force_coefficient_6')
 
 
 @njit
