@@ -27,9 +27,10 @@ cvt_controller:
     secondary_radius_lower_bound_m: 0.03723   # assumed, because paper X only says "above the minimum radius": R_min + 1 mm (parameters.md 6.1)
     secondary_radius_upper_bound_m: 0.08225   # assumed, because paper X only says "below the maximum radius": R_max - 1 mm (parameters.md 6.1)
     primary_pressure_lower_bound_pa: 500000.0     # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
-    primary_pressure_upper_bound_pa: 6000000.0    # assumed, because the paper gives no value: 6 MPa, above the line pressure (relief 5.5 MPa + override, config/plant/hydraulics.yaml), so a fill ends inside the band
+    primary_pressure_upper_bound_pa: 6500000.0    # assumed, because the paper gives no value: 6.5 MPa, above the line pressure (relief crack 5.5 MPa + override; 6.05 MPa measured at full flow in the traffic case, config/plant/hydraulics.yaml), so a fill ends inside the band
     secondary_pressure_lower_bound_pa: 500000.0   # assumed, because the paper gives no value: 0.5 MPa minimum belt clamping (parameters.md 6.1)
     secondary_pressure_upper_bound_pa: 3000000.0  # assumed, because the paper gives no value: the Table 3 secondary pressure; above it (42a) releases the secondary, which an upshift compresses through the locked DCV, so that the primary (A_p/A_s = 1.6, at most the 5.5 MPa line) can reach the top ratio (kappa(1.66) = 2.85 needs F_s below ~39 kN)
+    shift_min_primary_speed_rad_s: 20.0       # assumed, because the CMM ratio rate (26) is proportional to |w_p|: a push-belt variator cannot shift while its pulleys (nearly) stand still, so below 20 rad/s (~190 rpm) the ratio terms of (40) are not applied (the pressure and radius bounds still are); otherwise release/fill alternate every 0.1 s, swinging the locked cylinders from rail to rail while the ratio stays put (car at rest or creeping); 0 gives the printed rule
     low_ratio_end_stop_exemption: true        # assumed, because 0.4352 is the variator end stop (R_p = R_min, R_s = R_max) which lies outside the 1 mm safety bounds: while r_d = 0.4352 the primary lower and secondary upper radius bounds are not applied, else eqs. (40b)/(42a) would hold the CVT off its own LOW target
 
 tcc_controller:

@@ -23,6 +23,7 @@ def obs(fc=O, rc=O):
         sim_time_s=0.0, throttle_angle_rad=0.5, vehicle_speed_m_s=0.0, engine_speed_rad_s=100.0,
         cvt_geometric_ratio=0.4352, primary_radius_m=0.036, secondary_radius_m=0.083,
         primary_cylinder_pressure_pa=2e6, secondary_cylinder_pressure_pa=3e6,
+        carrier_speed_rad_s=100.0,
         tcc_state=O, forward_clutch_state=fc, reverse_clutch_state=rc)
 
 

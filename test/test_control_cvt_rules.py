@@ -139,7 +139,7 @@ def make_obs(**kw):
                 engine_speed_rad_s=200.0, cvt_geometric_ratio=0.4352,
                 primary_radius_m=36.23 * MM, secondary_radius_m=83.25 * MM,
                 primary_cylinder_pressure_pa=2.64 * MPA,
-                secondary_cylinder_pressure_pa=3.0 * MPA,
+                secondary_cylinder_pressure_pa=3.0 * MPA, carrier_speed_rad_s=150.0,
                 tcc_state=ClutchState.OPEN, forward_clutch_state=ClutchState.LOCKED,
                 reverse_clutch_state=ClutchState.OPEN)
     base.update(kw)
@@ -342,7 +342,7 @@ def test_end_stop_exemption_keeps_the_low_ratio_quiet(params):
     assert dataclasses.astuple(out) == (0.0, 0.0, 0.0, 0.0)
     assert c.status.end_stop_exemption
     # Pressure bounds still act at the end stop.
-    out = c.step(2.7, make_obs(primary_cylinder_pressure_pa=6.5 * MPA,
+    out = c.step(2.7, make_obs(primary_cylinder_pressure_pa=7.0 * MPA,
                                secondary_cylinder_pressure_pa=0.3 * MPA), GearMode.NEUTRAL)
     assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 10.0)
     # Without the exemption the printed bounds push the CVT off its LOW target.
@@ -384,3 +384,26 @@ def test_hysteresis_stops_on_overshoot_and_rearms_outside_wider_band():
     assert h.update(0.67, 0.66) == (False, False)     # -1.5 %: inside re-arm band, hold
     assert h.update(0.67, 0.65) == (False, True)      # -3 %: fill again
     assert h.update(0.93, 0.65) == (False, True)      # new target always starts a shift
+
+
+def test_ratio_terms_are_inhibited_while_the_primary_pulley_stands_still(params):
+    # Car at rest after a hard stop, the CVT left high: the CMM rate (26) is
+    # proportional to |w_p|, so a release would only drain the cylinder.
+    c = active_controller(params)
+    high = dict(cvt_geometric_ratio=1.3, primary_radius_m=70.0 * MM,
+                secondary_radius_m=53.8 * MM, vehicle_speed_m_s=0.0)
+    out = c.step(2.6, make_obs(carrier_speed_rad_s=5.0, **high), GearMode.DRIVE)
+    assert c.desired_ratio == 0.4352 and c.status.shift_inhibited
+    assert dataclasses.astuple(out) == (0.0, 0.0, 0.0, 0.0)      # hold: nothing can move
+    # The pressure bounds still act while inhibited.
+    out = c.step(2.7, make_obs(carrier_speed_rad_s=-5.0, primary_cylinder_pressure_pa=0.3 * MPA,
+                               **high), GearMode.DRIVE)
+    assert dataclasses.astuple(out) == (0.0, 10.0, 0.0, 0.0)
+    # Once the pulley turns, the downshift is commanded (release the primary).
+    out = c.step(2.8, make_obs(carrier_speed_rad_s=25.0, **high), GearMode.DRIVE)
+    assert not c.status.shift_inhibited
+    assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 0.0)
+    # A threshold of 0 is the printed rule: release even at rest.
+    printed = active_controller(dataclasses.replace(params, shift_min_primary_speed_rad_s=0.0))
+    out = printed.step(2.6, make_obs(carrier_speed_rad_s=0.0, **high), GearMode.DRIVE)
+    assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 0.0)

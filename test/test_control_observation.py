@@ -14,7 +14,7 @@ BASE = {
     'engine_speed_rad_s': 150.0, 'cvt_geometric_ratio': 0.4352,
     'primary_radius_m': 0.03623, 'secondary_radius_m': 0.08325,
     'primary_cylinder_pressure_pa': 2.64e6, 'secondary_cylinder_pressure_pa': 3.0e6,
-    'tcc_state': 0, 'forward_clutch_state': 1, 'reverse_clutch_state': 2,
+    'carrier_speed_rad_s': 120.0, 'tcc_state': 0, 'forward_clutch_state': 1, 'reverse_clutch_state': 2,
 }
 
 
@@ -22,7 +22,7 @@ def test_field_names_and_order_are_the_documented_ones():
     assert OBSERVATION_FIELDS == (
         'sim_time_s', 'throttle_angle_rad', 'vehicle_speed_m_s', 'engine_speed_rad_s',
         'cvt_geometric_ratio', 'primary_radius_m', 'secondary_radius_m',
-        'primary_cylinder_pressure_pa', 'secondary_cylinder_pressure_pa',
+        'primary_cylinder_pressure_pa', 'secondary_cylinder_pressure_pa', 'carrier_speed_rad_s',
         'tcc_state', 'forward_clutch_state', 'reverse_clutch_state')
     assert tuple(f.name for f in dataclasses.fields(PlantObservation)) == OBSERVATION_FIELDS
 

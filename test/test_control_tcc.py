@@ -23,6 +23,7 @@ def obs(t, r_g=0.4352, fc=O, tcc=O):
         sim_time_s=t, throttle_angle_rad=0.6, vehicle_speed_m_s=5.0, engine_speed_rad_s=200.0,
         cvt_geometric_ratio=r_g, primary_radius_m=0.05, secondary_radius_m=0.07,
         primary_cylinder_pressure_pa=2e6, secondary_cylinder_pressure_pa=3e6,
+        carrier_speed_rad_s=100.0,
         tcc_state=tcc, forward_clutch_state=fc, reverse_clutch_state=O)
 
 

@@ -49,7 +49,7 @@ hydraulics:
   relief_crack_pressure:
     value: 5.5e6
     unit: Pa
-    source: "assumed: the line pressure (crack + override) must stay below the controller's 6 MPa cylinder pressure bound (config/controllers.yaml), or every fill ends above it and the next interval releases; above the paper's 3.0 MPa initial cylinder pressure (Table 3); CVT line pressures 5-7 MPa: reference/parameters.md 7.3"
+    source: "assumed: the line pressure (crack + override) must stay below the controller's 6.5 MPa primary cylinder pressure bound (config/controllers.yaml), or every fill ends above it and the next interval releases; above the paper's 3.0 MPa initial cylinder pressure (Table 3); CVT line pressures 5-7 MPa: reference/parameters.md 7.3"
   relief_area_gain:
     value: 2.0e-11
     unit: m^2/Pa

@@ -56,6 +56,14 @@ Readings of the paper (see also ``control/README.md``)
   primary's lower and the secondary's upper radius bounds are therefore
   dropped (treated as -inf / +inf, which also widens the (41)/(42) membership
   intervals so that the pressure bounds keep acting at the end stop).
+* Shift inhibit at standstill (assumed, ``shift_min_primary_speed_rad_s``):
+  the CMM ratio rate (26) is proportional to |w_p|, so with the primary pulley
+  (the carrier) nearly at rest a release or fill moves oil but not the ratio:
+  the closed cylinder swings from tank to line pressure in one interval, the
+  bound terms reverse it the next, and so on every 0.1 s while the car stands
+  or creeps. Below that primary speed the ratio terms of (40) are therefore
+  not applied (the shift direction is forgotten); the pressure and radius
+  bounds of (40)-(42) still act. 0 rad/s gives the printed rule.
 """
 import dataclasses
 import enum
@@ -248,6 +256,7 @@ class CvtStatus:
     direction: int
     scaled_throttle: int
     end_stop_exemption: bool
+    shift_inhibited: bool = False
 
 
 class CvtController:
@@ -330,15 +339,20 @@ class CvtController:
 
         exempt = p.low_ratio_end_stop_exemption and r_d <= p.shift_ratios[0] * (1 + 1e-12)
         direction = 1 if delta > 0 else (-1 if delta < 0 else 0)
+        inhibited = abs(obs.carrier_speed_rad_s) < p.shift_min_primary_speed_rad_s
         self._status = CvtStatus(self._active and self.enabled, r_d, self._shift_value,
-                                 direction, gamma, exempt)
+                                 direction, gamma, exempt, inhibited)
         off = p.dcv_off_voltage_v
         if not (self._active and self.enabled):
             return DcvVoltages(off, off, off, off)
 
         p_lb = -math.inf if exempt else p.primary_radius_lower_bound_m
         s_ub = math.inf if exempt else p.secondary_radius_upper_bound_m
-        terms = self._hysteresis.update(r_d, obs.cvt_geometric_ratio)
+        if inhibited:  # the variator cannot shift: bounds only (module notes)
+            self._hysteresis.reset()
+            terms = (False, False)
+        else:
+            terms = self._hysteresis.update(r_d, obs.cvt_geometric_ratio)
         pl, pr = primary_dcv_rule(
             r_d, obs.cvt_geometric_ratio, obs.primary_cylinder_pressure_pa,
             obs.primary_radius_m, p_lb, p.primary_radius_upper_bound_m,

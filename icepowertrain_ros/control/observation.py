@@ -46,7 +46,7 @@ class GearMode(enum.IntEnum):
 _FLOAT_FIELDS = (
     'sim_time_s', 'throttle_angle_rad', 'vehicle_speed_m_s', 'engine_speed_rad_s',
     'cvt_geometric_ratio', 'primary_radius_m', 'secondary_radius_m',
-    'primary_cylinder_pressure_pa', 'secondary_cylinder_pressure_pa',
+    'primary_cylinder_pressure_pa', 'secondary_cylinder_pressure_pa', 'carrier_speed_rad_s',
 )
 _STATE_FIELDS = ('tcc_state', 'forward_clutch_state', 'reverse_clutch_state')
 OBSERVATION_FIELDS = _FLOAT_FIELDS + _STATE_FIELDS
@@ -90,6 +90,7 @@ class PlantObservation:
     secondary_radius_m: float
     primary_cylinder_pressure_pa: float
     secondary_cylinder_pressure_pa: float
+    carrier_speed_rad_s: float
     tcc_state: ClutchState
     forward_clutch_state: ClutchState
     reverse_clutch_state: ClutchState
