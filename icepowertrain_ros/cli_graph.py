@@ -51,6 +51,12 @@ def add_arguments(parser):
                         help="nodes' output to this terminal instead of <run>/logs/")
     parser.add_argument('--stop-timeout', type=float, default=2.0, metavar='S',
                         help='after SIGINT, wait this long before SIGTERM (default 2 s)')
+    parser.add_argument('--params-file', action='append', default=[], metavar='FILE.yaml',
+                        help='extra ROS 2 parameter file ("<node>: {ros__parameters: ...}", '
+                             'node keys match any namespace), passed to every node after '
+                             'config/graph.yaml and config/controllers.yaml; repeatable, '
+                             'later files win (e.g. a plant parameter: "plant: '
+                             '{ros__parameters: {tcc: {friction_area: 0.02}}}")')
     parser.add_argument('--save-history', default=None, metavar='FILE.npz',
                         help='write the state history received from the plant (decoded '
                              'values) to FILE.npz')
@@ -81,7 +87,7 @@ def run(args):
         sample_dt_s=sample_dt, on_timeout=args.on_timeout, timeout_s=args.timeout,
         record=False if args.no_record else None, out_dir=args.out,
         log_to_screen=args.log_to_screen, stop_timeout_s=args.stop_timeout,
-        capture=bool(args.save_history))
+        capture=bool(args.save_history), params_files=tuple(args.params_file))
     try:
         graph = Graph(opts)
     except (SourceError, ValueError) as exc:

@@ -68,7 +68,7 @@ def params_for_any_namespace(src, dst):
     """
     import yaml
 
-    data = yaml.safe_load(Path(src).read_text())
+    data = _load_params_file(src)
     out = {}
     for key, block in (data or {}).items():
         k = str(key)
@@ -76,6 +76,23 @@ def params_for_any_namespace(src, dst):
     Path(dst).write_text(f'# generated from {src} (keys match any namespace)\n'
                          + yaml.safe_dump(out, sort_keys=False))
     return Path(dst)
+
+
+def _load_params_file(src):
+    """Read a ROS 2 parameter file; ValueError naming the file if it is not one."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(Path(src).read_text())
+    except OSError as exc:
+        raise ValueError(f'parameter file {src}: cannot read ({exc.strerror})') from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f'parameter file {src}: not valid YAML ({exc})') from None
+    if data is not None and not (isinstance(data, dict) and all(
+            isinstance(b, dict) and 'ros__parameters' in b for b in data.values())):
+        raise ValueError(f'parameter file {src}: expected "<node>: {{ros__parameters: ...}}" '
+                         'blocks (a ROS 2 parameter file)')
+    return data
 
 
 @dataclasses.dataclass
@@ -99,6 +116,7 @@ class GraphOptions:
     max_wall_s: float = None        # stop the run after this much wall time
     capture: bool = False           # keep the whole state history (GraphResult.history)
     node_params: dict = dataclasses.field(default_factory=dict)   # node -> {name: value}
+    params_files: tuple = ()        # extra ROS 2 parameter files, after config/*.yaml
     nodes: tuple = None             # subset of NODE_MODULES to start (default all)
 
 
@@ -148,6 +166,8 @@ class Graph:
         self.logs = {}
         self.exit_codes = {}
         self._resolve_scenario()
+        for extra in o.params_files:   # refused here, before any process starts
+            _load_params_file(extra)
         self.run_dir = Path(o.out_dir) if o.out_dir else self._default_run_dir()
         self.record = recorder_available() if o.record is None else bool(o.record)
         self.dt = 0.1   # control period (config/graph.yaml, config/controllers.yaml)
@@ -198,6 +218,9 @@ class Graph:
                                      self.run_dir / 'params' / 'graph.yaml'),
             params_for_any_namespace(self._config('controllers.yaml'),
                                      self.run_dir / 'params' / 'controllers.yaml')]
+        for i, extra in enumerate(self.o.params_files):   # later files win, as in ROS 2
+            self.params_files.append(params_for_any_namespace(
+                extra, self.run_dir / 'params' / f'extra-{i + 1}-{Path(extra).name}'))
         self.bag_path = self.run_dir / 'bag' if self.record else None
 
     def node_params(self, name):

@@ -110,3 +110,49 @@ def test_the_recorders_bag_equals_the_offline_run(tmp_path):
     np.testing.assert_array_equal(bag.t, rec.t)
     np.testing.assert_array_equal(bag.x, rec.x)
     np.testing.assert_array_equal(bag.u, rec.u)
+
+
+@pytest.mark.timeout(90)
+def test_a_solver_error_ends_the_graph_with_its_cause_and_a_readable_bag(tmp_path):
+    """A plant parameter that breaks the physics (a params file, as a user would pass it)."""
+    from icepowertrain_ros.io.runlog import read_run
+
+    warm_model()
+    bad = tmp_path / 'bad_stator.yaml'
+    # a stator blade term of the wrong sign and 200x too large: the converter's
+    # fluid loop cannot converge shortly after the start (0.25 s)
+    bad.write_text('plant:\n  ros__parameters:\n    torque_converter:\n'
+                   '      stator_shape: -0.1\n')
+    res = run_cli(['graph', SCENARIO, '--duration', '3', '--params-file', str(bad),
+                   '--out', str(tmp_path / 'run')], timeout=80)
+    out = res.stdout + res.stderr
+    assert res.returncode == 1, out
+    assert f'{SCENARIO}: solver error' in res.stdout, out
+    assert 'step size collapsed' in res.stdout and 'would not converge' in res.stdout, out
+    assert 'plant 1 (solver error)' in res.stdout, out
+    for node in ('clutch_sequencer', 'tcc_controller', 'cvt_controller', 'scenario_player'):
+        assert f'{node} 0 (ok)' in res.stdout, out          # the others stopped cleanly
+    # the run folder keeps the parameter file passed, and the plant log says why
+    assert any('bad_stator' in p.name for p in (tmp_path / 'run' / 'params').iterdir())
+    assert 'solver error at tick 2' in (tmp_path / 'run' / 'logs' / 'plant.log').read_text()
+    if recorder_available():
+        run = read_run(tmp_path / 'run' / 'bag')
+        assert not run.truncated
+        # ticks 0-2 were commanded; states only up to 0.2 s, where tick 2 failed
+        assert run.n_ticks == 3 and run.t[-1] == pytest.approx(0.2)
+        assert run.status == 'solver error'
+        assert 'step size collapsed' in run.error and run.error_time == pytest.approx(0.252, abs=1e-3)
+
+
+@pytest.mark.timeout(30)
+def test_a_bad_params_file_is_refused_before_anything_starts(tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('plant: {torque_converter: {stator_shape: -0.1}}\n')   # no ros__parameters
+    res = run_cli(['graph', SCENARIO, '--params-file', str(bad), '--out',
+                   str(tmp_path / 'run')], timeout=25)
+    assert res.returncode == 2
+    assert 'ros__parameters' in res.stderr and str(bad) in res.stderr
+    assert not (tmp_path / 'run').exists()
+    res = run_cli(['graph', SCENARIO, '--params-file', str(tmp_path / 'missing.yaml')],
+                  timeout=25)
+    assert res.returncode == 2 and 'cannot read' in res.stderr

@@ -125,7 +125,8 @@ def test_planetary_speeds_are_continuous_through_neutral_to_drive(model):
 
 def test_switch_times_do_not_depend_on_the_tolerance(model):
     times = []
-    for rtol in (1e-6, 1e-7):
+    assert model.rtol == model.groups['solver'].relative_tolerance   # config/plant/solver.yaml
+    for rtol in (model.rtol, model.rtol / 10):
         m = PlantModel(model.groups, rtol=rtol)
         st = m.initial_state()
         t_lock = None
@@ -175,6 +176,55 @@ def test_advance_is_a_pure_function_of_its_arguments(model):
     a, _ = model.advance(st, drive_inputs(5.0), 0.1)
     b, _ = model.advance(st, drive_inputs(5.0), 0.1)
     assert np.array_equal(a.x, b.x) and isinstance(a, SimState)
+    # the carried Jacobian is part of the state: the next interval is repeatable too
+    assert a.jac is not None and np.array_equal(a.jac_modes, a.modes)
+    jac_before = a.jac.copy()
+    c, _ = model.advance(a, drive_inputs(5.1), 0.1)
+    d, _ = model.advance(a, drive_inputs(5.1), 0.1)
+    assert np.array_equal(c.x, d.x) and np.array_equal(a.jac, jac_before)
+
+
+def test_the_carried_jacobian_changes_cost_not_the_solution(model):
+    # A Jacobian carried over from earlier intervals is stale; it may only slow
+    # Newton down (the integrator refreshes it), never change the solution
+    # beyond the tolerance. Compare with a fresh Jacobian at every interval.
+    def drive(fresh):
+        st, n_jac, switches = model.initial_state(), 0, []
+        while st.t < 12.0 - 1e-9:
+            if fresh:
+                st.jac = st.jac_modes = None
+            st, info = model.advance(st, drive_inputs(st.t), 0.1)
+            n_jac += info.n_jac
+            switches += [(sw, t) for t, sw, _m in info.events if sw != 'inputs']
+        return st, n_jac, switches
+    carried, n_carried, sw_carried = drive(False)
+    fresh, n_fresh, sw_fresh = drive(True)
+    assert n_carried < 0.8 * n_fresh
+    assert [s for s, _t in sw_carried] == [s for s, _t in sw_fresh]
+    # clutch and stator switches agree to 1 ms, the bound for a 10x tolerance
+    # change (the wheel's breakaway at rest is a slowly crossing margin,
+    # ill-conditioned in time, and is left out)
+    locks = [(a, b) for (s, a), (_s, b) in zip(sw_carried, sw_fresh) if s != 'wheel']
+    assert len(locks) >= 5
+    assert max(abs(a - b) for a, b in locks) < 1e-3
+    for i in (L.W_E, L.W_T, L.W_SCVT, L.V_X):
+        assert carried.x[i] == pytest.approx(fresh.x[i], rel=1e-4, abs=1e-3)
+
+
+def test_a_collapsing_step_names_the_subsystem_that_would_not_converge():
+    # A 1 mm fluid path (0.36 m in the file) leaves the converter's torus flow
+    # almost without inertia: no NaN, but Newton cannot follow it and the step
+    # size collapses. The error says where, not just that it failed.
+    from icepowertrain_ros.model.simulate import SolverError
+    bad = PlantModel.from_config(overrides={'torque_converter.fluid_inertia_length': 0.001})
+    st = bad.initial_state()
+    with pytest.raises(SolverError) as err:
+        for _ in range(10):
+            st, _info = bad.advance(st, drive_inputs(st.t), 0.1)
+    assert 'step size collapsed' in str(err.value)
+    assert err.value.subsystem == 'torque converter'
+    assert 'tc_fluid_velocity_m_s' in str(err.value)
+    assert 0.0 < err.value.t < 0.1
 
 
 def test_coloured_jacobian_equals_the_dense_one(model):

@@ -197,12 +197,18 @@ def _locate(y_old, q, t_old, h, g_old_k, g_new_k, k, u, modes, P, consts, bounds
 
 @njit
 def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, pattern, h_init,
-              armed, bounds, sample_times, samples, stats):
+              armed, bounds, sample_times, samples, stats, jac, jac_ok, err_out):
     """Integrate from t0 to t1 or to the first armed switching event.
 
     Returns (status, t, x, event_index, h_next, n_samples). stats (int64[3]) is
     incremented by (function evaluations, Jacobians, accepted steps). Samples of
     the state at sample_times within (t0, t_stop] are written to samples[k].
+    jac (n x n) is the Jacobian in and out: with jac_ok[0] = 1 on entry it is
+    reused as a (possibly stale) Jacobian, refreshed only when Newton needs it
+    (as between steps); otherwise it is computed first. On return it holds the
+    last Jacobian and jac_ok[0] = 1. err_out (n) receives, per state, the
+    squared scaled size of the last Newton increment or error estimate: after a
+    failed step it says which states would not converge.
     """
     n = x0.shape[0]
     n_sw = armed.shape[0]
@@ -210,10 +216,13 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
     t = t0
     y = x0.copy()
     f = _fun(y, u, modes, P, consts, nfev)
-    jac = np.empty((n, n))
-    numerical_jacobian(y, f, u, modes, P, consts, typical, colors, pattern, jac, nfev)
-    stats[1] += 1
-    current_jac = True
+    if jac_ok[0] == 1:
+        current_jac = False   # from an earlier segment: refreshed if Newton stalls
+    else:
+        numerical_jacobian(y, f, u, modes, P, consts, typical, colors, pattern, jac, nfev)
+        stats[1] += 1
+        current_jac = True
+        jac_ok[0] = 1
     lu_r = np.empty((n, n))
     lu_c = np.empty((n, n), dtype=np.complex128)
     piv_r = np.empty(n, dtype=np.int64)
@@ -323,7 +332,8 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
                         a0 = f_real[i] / scale[i]
                         a1 = f_cplx[i].real / scale[i]
                         a2 = f_cplx[i].imag / scale[i]
-                        s2 += a0 * a0 + a1 * a1 + a2 * a2
+                        err_out[i] = a0 * a0 + a1 * a1 + a2 * a2
+                        s2 += err_out[i]
                     dw_norm = math.sqrt(s2 / (3 * n))
                     if dw_norm_old >= 0.0:
                         rate = dw_norm / dw_norm_old
@@ -388,6 +398,8 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
             for i in range(n):
                 scale[i] = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
             err = rms(e, scale)
+            for i in range(n):
+                err_out[i] = (e[i] / scale[i]) ** 2
             safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + n_iter)
             if rejected and err > 1.0:
                 f_e = _fun(y + e, u, modes, P, consts, nfev)

@@ -29,7 +29,7 @@ from . import radau as RD
 from .cvt import design_belt_length, traction_peak_slip
 from .brake import brake_initial_state
 from .dcv import dcv_initial_state, dcv_mode_boundaries
-from .params import load_groups
+from .params import load_groups, ParamGroup, param, register_group
 
 # Switching functions: 5 lockable elements, then 8 boundaries per DCV.
 N_LOCKABLE = PL.N_LOCKABLE
@@ -69,9 +69,13 @@ class SimState:
     modes: np.ndarray
     h: float = 1e-6  # the integrator's next step size: part of the state, so that
     #                  advance() is a pure function of (state, inputs, dt)
+    jac: np.ndarray = None         # the integrator's last Jacobian (likewise part of the
+    jac_modes: np.ndarray = None   # state) and the modes it belongs to; None: none yet
 
     def copy(self):
-        return SimState(self.t, self.x.copy(), self.modes.copy(), self.h)
+        return SimState(self.t, self.x.copy(), self.modes.copy(), self.h,
+                        None if self.jac is None else self.jac.copy(),
+                        None if self.jac_modes is None else self.jac_modes.copy())
 
     def named(self):
         """Return ``{state name: value}``."""
@@ -115,10 +119,33 @@ def subsystem_of_state(index):
     return 'plant'
 
 
-class PlantModel:
-    """The aggregated powertrain with its parameters; stateless apart from them."""
+@register_group
+@dataclass(frozen=True)
+class SolverParams(ParamGroup):
+    """Error control of the Radau IIA integrator (config/plant/solver.yaml)."""
 
-    def __init__(self, groups, rtol=1e-6, atol_scale=1e-6):
+    SECTION = 'solver'
+
+    relative_tolerance: float = param(
+        '-', lo=1e-10, hi=1e-2, doc='rtol of the step-size control (per state, relative)')
+    absolute_tolerance_scale: float = param(
+        '-', lo=1e-12, hi=1e-2, doc="atol of each state = this x the state's unit scale "
+        '(10 rad/s, 1e5 Pa, 1 cm, 1 A, 1 m/s, 1 rad)')
+
+
+class PlantModel:
+    """The aggregated powertrain with its parameters; stateless apart from them.
+
+    ``rtol`` / ``atol_scale`` default to the ``solver`` section of the
+    parameter files (without one: 1e-4 / 1e-6).
+    """
+
+    def __init__(self, groups, rtol=None, atol_scale=None):
+        solver = groups.get('solver')
+        if rtol is None:
+            rtol = solver.relative_tolerance if solver is not None else 1e-4
+        if atol_scale is None:
+            atol_scale = solver.absolute_tolerance_scale if solver is not None else 1e-6
         missing = [s for s in PL.PARAM_SECTIONS if s not in groups]
         if missing:
             raise ValueError(f'missing parameter sections: {", ".join(missing)}')
@@ -348,6 +375,15 @@ class PlantModel:
         n_done = 0
         n_events = 0
         h = st.h
+        # The Jacobian is carried over from segment to segment and tick to tick while
+        # the modes stay (a DCV boundary or a new input only makes it stale; the
+        # integrator refreshes a stale one when Newton converges slowly); a mode
+        # change alters the reduced system, so it is computed afresh.
+        jac = np.empty((L.N_STATES, L.N_STATES)) if st.jac is None else st.jac
+        jac_ok = np.zeros(1, dtype=np.int64)
+        err_out = np.zeros(L.N_STATES)
+        if st.jac is not None and np.array_equal(st.jac_modes, st.modes):
+            jac_ok[0] = 1
         while st.t < t_end - 1e-12:
             g0 = self.switching_functions(st.x, u, st.modes)
             # A function sitting at zero (a switch just handled) is not armed until it
@@ -358,14 +394,15 @@ class PlantModel:
             status, t_new, x_new, ev, h, ns = RD.integrate(
                 st.x, st.t, t_stop, u, st.modes, self.P, self.consts, self.rtol, self.atol,
                 self.typical, self.jac_colors, self.jac_pattern, h, armed, self.dcv_bounds, sample_times[n_done:],
-                samples[n_done:], stats)
+                samples[n_done:], stats, jac, jac_ok, err_out)
+            jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))
                 info.samples_x.append(samples[n_done + j].copy())
                 info.samples_modes.append(st.modes.copy())
             n_done += ns
             if status < 0:
-                self._raise_failure(st, u, t_new, x_new, status)
+                self._raise_failure(st, u, t_new, x_new, status, err_out)
             st.t = float(t_new)
             st.x = np.array(x_new)
             if status == RD.ST_EVENT:
@@ -378,13 +415,19 @@ class PlantModel:
                 if ev < N_LOCKABLE:
                     self.resolve_modes(st, u)
                 info.events.append((st.t, SWITCH_NAMES[ev], st.modes.copy()))
+            if not np.array_equal(jac_modes, st.modes):
+                jac_ok[0] = 0
         if abs(st.t - t_end) < 1e-9:
             st.t = t_end
         st.h = float(h)
+        if jac_ok[0] == 1:
+            st.jac, st.jac_modes = jac, st.modes.copy()
+        else:
+            st.jac, st.jac_modes = None, None
         info.n_rhs, info.n_jac, info.n_steps = (int(v) for v in stats)
         return st, info
 
-    def _raise_failure(self, st, u, t, x, status):
+    def _raise_failure(self, st, u, t, x, status, err_out=None):
         bad = [i for i in range(L.N_STATES) if not math.isfinite(x[i])]
         if not bad:
             dx = PL.derivatives(np.asarray(x), u, st.modes, self.P, self.consts)
@@ -395,5 +438,14 @@ class PlantModel:
             names = ', '.join(L.STATE_NAMES[i] for i in bad[:4])
             raise SolverError(f'solver failed at t = {t:.6f} s ({why}): {sub} states went bad '
                               f'({names})', t, sub)
+        if err_out is not None and np.all(np.isfinite(err_out)) and err_out.max() > 0.0:
+            # No NaN: the states whose Newton increments / error estimates were the
+            # largest (scaled by their tolerances) are the ones that would not settle.
+            order = np.argsort(err_out)[::-1]
+            worst = [int(i) for i in order[:4] if err_out[i] >= 0.01 * err_out[order[0]]]
+            sub = subsystem_of_state(worst[0])
+            names = ', '.join(L.STATE_NAMES[i] for i in worst)
+            raise SolverError(f'solver failed at t = {t:.6f} s ({why}): {sub} states would not '
+                              f'converge ({names}) from the state at t = {st.t:.6f} s', t, sub)
         raise SolverError(f'solver failed at t = {t:.6f} s ({why}) from the state at '
                           f't = {st.t:.6f} s', t)

@@ -190,6 +190,7 @@ class RecorderNode(Node):
         out = str(get('output_path').value)
         self.path = Path(out) if out else default_output_path()
         self.messages = 0
+        self.run_status, self.run_error = None, None   # from the plant's [error] event
         self._last_clock_ns = 0
         self._subs = {}       # resolved topic -> (subscription, msgtype, qos key)
         self._conns = {}      # resolved topic -> rosbags connection
@@ -366,6 +367,20 @@ class RecorderNode(Node):
             self._conns[topic] = conn
         self._writer.write(conn, max(0, int(stamp)), bytes(data))
         self.messages += 1
+        if msgtype == 'std_msgs/msg/String' and topic.endswith('plant/events'):
+            self._note_run_end(data)
+
+    def _note_run_end(self, data):
+        """Keep the plant's ``t=..., <status>: <message> [error]`` line for the metadata."""
+        from rclpy.serialization import deserialize_message
+        from std_msgs.msg import String
+
+        from icepowertrain_ros.runner.record import parse_event_line
+
+        ev = parse_event_line(deserialize_message(bytes(data), String).data)
+        if ev.switch == 'error':
+            status, _, message = ev.text.partition(': ')
+            self.run_status, self.run_error = status, message
 
     def flush(self):
         """Close the pending MCAP chunk and flush the file (what a SIGKILL cannot take)."""
@@ -404,7 +419,11 @@ class RecorderNode(Node):
             w.set_custom_data('scenario', scenario)
         w.set_custom_data('messages', str(self.messages))
         w.set_custom_data('wall_time_s', f'{time.monotonic() - self._t0_wall:.3f}')
+        if status == 'complete' and self.run_status:   # the plant ended the run with an error
+            status = self.run_status
         w.set_custom_data('status', status)
+        if self.run_error:
+            w.set_custom_data('error', self.run_error)
         if reason:
             w.set_custom_data('stop_reason', reason)
         w.close()
