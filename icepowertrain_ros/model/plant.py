@@ -420,7 +420,8 @@ def outputs(x, u, modes, P, consts):
 # Table 2 mode boundaries of each DCV spool.
 N_LOCKABLE = 5
 N_DCV_BOUNDS = 8
-N_SWITCH = N_LOCKABLE + 2 * N_DCV_BOUNDS
+N_TYRE_KINKS = 2
+N_SWITCH = N_LOCKABLE + 2 * N_DCV_BOUNDS + N_TYRE_KINKS
 # A stuck element breaks away at 2 % above the capacity at which it sticks: the
 # hysteresis of static friction. Without it a load that hovers at the capacity
 # makes the element stick and break within nanoseconds, for ever (Zeno).
@@ -445,7 +446,10 @@ def switching(x, u, modes, P, consts, bounds, g):
     A slipping element: its slip speed (zero = may stick; see _slip_switch). A stuck element:
     its static capacity minus the torque it must transmit (zero = breaks
     away). Stator: its speed while free, its reaction while held (the one-way
-    clutch can only push). DCV: spool position minus each mode boundary.
+    clutch can only push). DCV: spool position minus each mode boundary. Tyre: the
+    two kinks of the slip (37) as regularised in tyre.py, where its denominator
+    max(|v|, |R w|, v_floor) changes branch: |R w| - |v| (driving <-> braking
+    slip) and max(|v|, |R w|) - v_floor (the standstill band).
     """
     dx = np.empty(L.N_STATES)
     y = np.empty(L.N_OUTPUTS)
@@ -474,3 +478,9 @@ def switching(x, u, modes, P, consts, bounds, g):
     for j in range(N_DCV_BOUNDS):
         g[N_LOCKABLE + j] = x[L.S_DCVP] - bounds[j]
         g[N_LOCKABLE + N_DCV_BOUNDS + j] = x[L.S_DCVS] - bounds[j]
+    veh = P[K_VEH]
+    vw = abs(veh.wheel_radius * veh.final_drive_ratio * x[L.W_SCVT])
+    v = abs(x[L.V_X])
+    k = N_LOCKABLE + 2 * N_DCV_BOUNDS
+    g[k] = vw - v
+    g[k + 1] = max(v, vw) - P[K_TYRE].slip_speed_floor

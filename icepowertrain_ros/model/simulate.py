@@ -10,8 +10,9 @@ XI: all inputs update every 0.1 s).
 Switching. Each lockable element (TCC, forward clutch, reverse clutch, stator
 one-way clutch, brake at standstill) has a switching function: its slip speed
 while it slips, its torque margin (capacity - |required torque|) while it
-sticks. Their zero crossings, and the DCV spool crossing a mode boundary of
-Table 2 (a kink in the flow areas of eq. 31), are located as terminal events
+sticks. Their zero crossings, the DCV spool crossing a mode boundary of
+Table 2 (a kink in the flow areas of eq. 31) and the tyre slip (37) changing
+branch (through zero slip, and at the standstill band) are located as terminal events
 on the solver's dense output; at each one the modes are resolved again (a
 stuck element whose required torque exceeds its static capacity breaks away,
 a slipping one whose slip has reached zero sticks if its capacity can hold
@@ -37,7 +38,8 @@ N_DCV_BOUNDS = PL.N_DCV_BOUNDS
 N_SWITCH = PL.N_SWITCH
 SWITCH_NAMES = (('tcc', 'forward_clutch', 'reverse_clutch', 'stator', 'wheel')
                 + tuple(f'primary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS))
-                + tuple(f'secondary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS)))
+                + tuple(f'secondary_dcv_boundary_{j}' for j in range(N_DCV_BOUNDS))
+                + ('tyre_slip_sign', 'tyre_slip_floor'))
 
 LOCK_SPEED_TOL = 1e-6     # [rad/s] slip below which a just-located zero may stick
 SLIP_NUDGE = 1e-4         # [rad/s] side of zero a slip restarts on when it cannot stick;

@@ -51,6 +51,10 @@ def describe_switch(switch, modes_before, modes_after):
     if switch.startswith(('primary_dcv_boundary_', 'secondary_dcv_boundary_')):
         side, _, j = switch.rpartition('_')
         return f'{side.split("_")[0]} DCV spool at mode boundary {j}'
+    if switch == 'tyre_slip_sign':
+        return 'tyre slip through zero (driving <-> braking), no mode change'
+    if switch == 'tyre_slip_floor':
+        return 'tyre speed at the standstill slip band (v_floor), no mode change'
     if switch == 'inputs':
         return 'modes re-resolved for the new inputs, no change'
     return f'{switch.replace("_", " ")} switching function at zero, no mode change'
