@@ -86,19 +86,50 @@ def test_traffic_tcc_locks_and_unlocks_by_the_strategy(traffic):
     assert brake_on and brake_on[0] <= unlock[0] < brake_on[0] + 3.0
 
 
-def test_traffic_cvt_shifts_up_and_back_down(traffic):
+def _settled_spans(t, r, target, min_s=1.0):
+    """Start times of the spans (>= min_s long) in which r stays in the 1 % band of target."""
+    inside = np.abs(r / target - 1.0) <= 0.01
+    starts, i = [], 0
+    while i < len(t):
+        if inside[i]:
+            j = i
+            while j + 1 < len(t) and inside[j + 1]:
+                j += 1
+            if t[j] - t[i] >= min_s:
+                starts.append(t[i])
+            i = j + 1
+        else:
+            i += 1
+    return starts
+
+
+def test_traffic_cvt_steps_up_through_its_five_ratios_and_back_down(traffic):
+    # Section XII-A, Fig. 7: 1st..5th on the way up, and down again as the car slows.
     d = np.asarray(traffic.desired_ratio)
-    peak = int(np.argmax(d))
-    assert d[peak] == pytest.approx(RATIOS[-1])
-    assert len(set(np.round(d[:peak + 1], 4))) >= 3  # up through several steps
-    assert len(set(np.round(d[peak:], 4))) >= 4      # and down through them
-    assert d[int(np.searchsorted(traffic.tick_t, 130.0))] == pytest.approx(RATIOS[0])
-    r = arr(traffic, 'cvt_geometric_ratio')
-    assert r.max() > 0.98 * RATIOS[-1]
-    # It settles on its targets: after the first upshift the ratio sits in the 1 % band.
-    t = traffic.t
-    k = np.searchsorted(t, 40.0)
-    assert r[k] == pytest.approx(0.67, rel=0.01)
+    tt = np.asarray(traffic.tick_t)
+    changes = [d[0]] + [d[i] for i in range(1, len(d)) if d[i] != d[i - 1]]
+    peak = int(np.argmax(changes))
+    assert changes[:peak + 1] == pytest.approx(list(RATIOS))        # up, one step at a time
+    assert changes[peak:peak + 5] == pytest.approx(list(RATIOS[::-1]))   # and all the way down
+    # The geometric ratio follows: it settles (>= 1 s inside the 1 % band) on each
+    # step on the way up, in ascending order, and sits on the top ratio while cruising.
+    t, r = traffic.t, arr(traffic, 'cvt_geometric_ratio')
+    firsts = []
+    for target in RATIOS:
+        spans = _settled_spans(t, r, target)
+        assert spans, f'never settled on {target}'
+        firsts.append(spans[0])
+    assert firsts == sorted(firsts)
+    top = (t > 60.0) & (t < 110.0)
+    assert np.all(np.abs(r[top] / RATIOS[-1] - 1.0) <= 0.01)
+    # Braking in the congestion: r_d steps back down and the variator downshifts with
+    # its pulleys turning (the car crawls at the congested mean speed, it does not stop).
+    k_low = int(np.nonzero((d == RATIOS[0]) & (tt > 100.0))[0][0])
+    assert 115.0 < tt[k_low] < 135.0
+    v = arr(traffic, 'vehicle_speed_m_s')
+    congested = (t > 128.0) & (t < 136.0)
+    assert 1.0 < v[congested].min() and v[congested].max() < 6.0   # ~4-20 km/h
+    assert r[np.searchsorted(t, 140.0)] < r[np.searchsorted(t, 115.0)] - 0.5
 
 
 def test_traffic_engine_speed_dips_at_every_upshift(traffic):
@@ -109,15 +140,22 @@ def test_traffic_engine_speed_dips_at_every_upshift(traffic):
     t = traffic.t
     we = arr(traffic, 'engine_speed_rad_s')
     r = arr(traffic, 'cvt_geometric_ratio')
-    dipped = 0
+    tcc = arr(traffic, 'tcc_locked')
+    dipped = locked_dips = 0
     for t_up in ups:
         m = (t >= t_up) & (t < t_up + 8.0)
         if r[m].max() - r[m][0] < 0.1:
-            continue  # the ratio did not move in this window (a change superseded at once)
-        i0 = np.argmax(m)
-        assert we[m].min() < we[i0]
+            continue  # the ratio did not move up in this window (superseded, or above r_d)
+        i0 = int(np.argmax(m))
+        # the load step: the engine falls below the trend it had in the second before
+        slope = (we[i0] - we[i0 - 100]) / (t[i0] - t[i0 - 100])
+        below_trend = we[m] - (we[i0] + slope * (t[m] - t[i0]))
+        assert below_trend.min() < -5.0, t_up
+        if tcc[i0]:  # coupled to the wheels, the engine speed itself drops
+            assert we[m].min() < we[i0] - 5.0, t_up
+            locked_dips += 1
         dipped += 1
-    assert dipped >= 2
+    assert dipped >= 4 and locked_dips >= 3   # every upshift, 1st..5th
 
 
 def test_traffic_stator_holds_in_multiplication_and_turns_once_coupled(traffic):

@@ -61,10 +61,12 @@ def test_traffic_schedule_supports_the_paper_events():
     for t in grid(113.0)[150:]:
         d = p.sample(t)
         assert d.throttle_voltage_v > 3.5 and d.brake_force_n == 0.0, t
-    # the input rises through flow traffic to 8-9 V, then falls through dense traffic
-    assert p.sample(50.0).throttle_voltage_v == pytest.approx(8.5)
-    assert p.sample(20.0).throttle_voltage_v < p.sample(40.0).throttle_voltage_v
-    assert p.sample(80.0).throttle_voltage_v > p.sample(110.0).throttle_voltage_v
+    # the input rises through flow traffic to 6.5 V at 22 s, then falls steadily
+    # through dense traffic (a falling throttle selects f_ds of eq. 38-39)
+    assert p.sample(22.0).throttle_voltage_v == pytest.approx(6.5)
+    assert p.sample(10.0).throttle_voltage_v < p.sample(20.0).throttle_voltage_v
+    vs = [p.sample(t).throttle_voltage_v for t in grid(113.0)[230:]]
+    assert all(b < a for a, b in zip(vs, vs[1:]))
     # congested: mild braking and idle input, then the throttle increases again
     assert all(p.sample(t).brake_force_n > 0 for t in (115.0, 120.0, 126.0))
     assert p.sample(130.0).throttle_voltage_v == 2.0 and p.sample(130.0).brake_force_n == 0.0

@@ -14,7 +14,7 @@ rosbag2_bagfile_information:
     scenario: traffic
     source: traffic.yaml
     source_sha256: 
-      eb0074f60ba46d64f29a251a6f27d22447d5d02f3743b932a6245c7ff246bb89
+      6e571927ff303f832ea1c8c9599780c62a27ee2a0d97060760393b0b6e0ec0c3
     status: complete
     ticks: '1500'
   duration:

@@ -6,7 +6,7 @@
 # u_eng > 3.5 V and no brake by then, and below 0.65 / braking at 110-115 s.
 # Editable: [time_s, value] pairs; linear = ramp between points, previous = step.
 # Brake values are brake PEDAL forces (input of the vacuum-booster model); their
-# size is assumed (the paper gives no number): mild braking ~ 80-100 N.
+# size is assumed (the paper gives no number): mild braking, 80 N.
 name: traffic
 description: >
   Flow traffic (engine input raised gradually to the desired speed), dense traffic
@@ -21,8 +21,8 @@ inputs:
       - [0.0, 5.0]      # XI: "5V input is given to the engine actuator as the starting voltage"
       - [5.0, 5.0]      # XI: starting voltage held through the 5 s gap, until the gear mode changes from Neutral to Drive
       - [6.0, 3.0]      # assumed: the driver eases off while the forward clutch engages ("the vehicle starts from rest", XII-A1); above the 2.5 V minimum running input (XI)
-      - [50.0, 8.5]     # XII-A1: flow traffic, "the engine input is gradually increased until the desired speed is attained" (a continuous ramp: eq. 38 only shifts while the throttle moves)
-      - [113.0, 3.7]    # XII-A1: dense traffic, "the engine input is steadily reduced to maintain the space (or time) headway"; ends above 3.5 V so the TCC stays locked until the congestion (XII-A3: unlock ~115 s)
+      - [22.0, 6.5]     # XII-A1: flow traffic, "the engine input is gradually increased until the desired speed is attained" (a continuous ramp: eq. 38 only shifts while the throttle moves); up to ~40 km/h, where f_us (39) gives 0.67
+      - [113.0, 3.7]    # XII-A1: then "steadily reduced"; while the car still speeds up to ~90 km/h, f_ds (39) of the falling throttle steps the CVT through 0.93, 1.215 and 1.6639 (Fig. 7: 1st..5th); ends above 3.5 V so the TCC stays locked until the congestion (XII-A3: unlock ~115 s)
       - [128.0, 2.0]    # XII-A1: congested traffic, "the engine actuator input is set to idle input voltage" (2 V, XI); lowered while braking so the CVT keeps down-shifting (XII-A3: ratio below 0.65 ~115 s)
       - [135.0, 2.0]    # XII-A7: the vehicle "moves at the space (or time) mean speed until it overcomes the congested stretch"
       - [142.0, 4.5]    # XII-A1: "as the traffic improves from congested to dense ... the throttle increases"
@@ -32,8 +32,8 @@ inputs:
     points:
       - [0.0, 0.0]      # XII-A1: no braking in flow and dense traffic
       - [113.5, 0.0]    # XII-A1: brakes only once the vehicle enters the congested zone (TCC unlock ~115 s, XII-A3)
-      - [115.5, 100.0]  # XII-A1: "brakes are applied to slow down to the space (or time) mean speed"; mild braking (XII-A), 100 N pedal force assumed
-      - [126.0, 100.0]  # XII-A7: "On the congested stretch, brakes are applied, and the engine idles"
+      - [115.5, 80.0]   # XII-A1: "brakes are applied to slow down to the space (or time) mean speed"; mild braking (XII-A), 80 N pedal force assumed: from ~80 km/h to the ~10 km/h of congested traffic (1.9 m/s^2), where f_ds (39) reaches 0.4352
+      - [126.0, 80.0]   # XII-A7: "On the congested stretch, brakes are applied, and the engine idles"
       - [128.0, 0.0]    # XII-A7: mean speed reached, brakes released; "moves at the space (or time) mean speed"
       - [150.0, 0.0]    # XII-A1: dense then flow traffic, no braking
   gear_request:
