@@ -42,7 +42,9 @@ def test_common_paper_facts(name):
         assert 0.0 <= d.brake_force_n <= 300.0
         if t < 5.0:
             assert d.gear_request is N                   # 5 s start-up gap (XI)
-            assert d.throttle_voltage_v == 5.0           # starting voltage (XI)
+        if t < 2.5 or (name == 'reverse' and t < 5.0):
+            # starting voltage (XI); in XII-C "from the initial time to the gear mode shift"
+            assert d.throttle_voltage_v == 5.0
 
 
 @pytest.mark.parametrize('name', PAPER)

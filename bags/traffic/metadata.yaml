@@ -14,7 +14,7 @@ rosbag2_bagfile_information:
     scenario: traffic
     source: traffic.yaml
     source_sha256: 
-      6e571927ff303f832ea1c8c9599780c62a27ee2a0d97060760393b0b6e0ec0c3
+      bbce91cd172051b2c038cb8b2655c152ec3f6c35290700b3b690750931b3b4c9
     status: complete
     ticks: '1500'
   duration:

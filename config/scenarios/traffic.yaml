@@ -19,8 +19,10 @@ inputs:
     interpolation: linear
     points:
       - [0.0, 5.0]      # XI: "5V input is given to the engine actuator as the starting voltage"
-      - [5.0, 5.0]      # XI: starting voltage held through the 5 s gap, until the gear mode changes from Neutral to Drive
-      - [6.0, 3.0]      # assumed: the driver eases off while the forward clutch engages ("the vehicle starts from rest", XII-A1); above the 2.5 V minimum running input (XI)
+      - [2.5, 5.0]      # XI: the starting voltage while "the vehicular systems overcome an initial transient phase and settle down"
+      - [4.0, 2.5]      # assumed: back to the 2.5 V minimum running input (XI) before the gear change, as a driver engages Drive near idle; held at 5 V the engine free-revs to ~4000 rpm and the forward clutch then engages against the stalled converter's full torque (belt macro-slip at launch)
+      - [5.0, 2.5]      # XI: gear mode Neutral -> Drive after the 5 s gap
+      - [6.0, 3.0]      # XII-A1: "the vehicle starts from rest", the input then "gradually increased"
       - [22.0, 6.5]     # XII-A1: flow traffic, "the engine input is gradually increased until the desired speed is attained" (a continuous ramp: eq. 38 only shifts while the throttle moves); up to ~40 km/h, where f_us (39) gives 0.67
       - [113.0, 3.7]    # XII-A1: then "steadily reduced"; while the car still speeds up to ~90 km/h, f_ds (39) of the falling throttle steps the CVT through 0.93, 1.215 and 1.6639 (Fig. 7: 1st..5th); ends above 3.5 V so the TCC stays locked until the congestion (XII-A3: unlock ~115 s)
       - [128.0, 2.0]    # XII-A1: congested traffic, "the engine actuator input is set to idle input voltage" (2 V, XI); lowered while braking so the CVT keeps down-shifting (XII-A3: ratio below 0.65 ~115 s)
