@@ -56,7 +56,7 @@ def add_arguments(parser):
                              'node keys match any namespace), passed to every node after '
                              'config/graph.yaml and config/controllers.yaml; repeatable, '
                              'later files win (e.g. a plant parameter: "plant: '
-                             '{ros__parameters: {tcc: {friction_area: 0.02}}}")')
+                             '{ros__parameters: {tcc: {static_friction: 0.12}}}")')
     parser.add_argument('--save-history', default=None, metavar='FILE.npz',
                         help='write the state history received from the plant (decoded '
                              'values) to FILE.npz')
