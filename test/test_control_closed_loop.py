@@ -67,7 +67,8 @@ class ToyPlant:
             engine_speed_rad_s=self.w_e, cvt_geometric_ratio=self.r_g,
             primary_radius_m=self.r_g * r_s, secondary_radius_m=r_s,
             primary_cylinder_pressure_pa=2.64e6, secondary_cylinder_pressure_pa=3.0e6,
-            carrier_speed_rad_s=abs(self.v) / (self.R_W * self.R_D * self.r_g),  # primary from the wheels
+            # the primary pulley's speed as the wheels impose it
+            carrier_speed_rad_s=abs(self.v) / (self.R_W * self.R_D * self.r_g),
             tcc_state=ClutchState.LOCKED if self.tcc_locked else self._state(self.p_tcc, 2.0),
             forward_clutch_state=self._state(self.p_fc),
             reverse_clutch_state=self._state(self.p_rc))

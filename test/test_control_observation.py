@@ -14,7 +14,8 @@ BASE = {
     'engine_speed_rad_s': 150.0, 'cvt_geometric_ratio': 0.4352,
     'primary_radius_m': 0.03623, 'secondary_radius_m': 0.08325,
     'primary_cylinder_pressure_pa': 2.64e6, 'secondary_cylinder_pressure_pa': 3.0e6,
-    'carrier_speed_rad_s': 120.0, 'tcc_state': 0, 'forward_clutch_state': 1, 'reverse_clutch_state': 2,
+    'carrier_speed_rad_s': 120.0,
+    'tcc_state': 0, 'forward_clutch_state': 1, 'reverse_clutch_state': 2,
 }
 
 

@@ -141,7 +141,8 @@ def test_a_solver_error_ends_the_graph_with_its_cause_and_a_readable_bag(tmp_pat
         # ticks 0-2 were commanded; states only up to 0.2 s, where tick 2 failed
         assert run.n_ticks == 3 and run.t[-1] == pytest.approx(0.2)
         assert run.status == 'solver error'
-        assert 'step size collapsed' in run.error and run.error_time == pytest.approx(0.252, abs=1e-3)
+        assert 'step size collapsed' in run.error
+        assert run.error_time == pytest.approx(0.252, abs=1e-3)
 
 
 @pytest.mark.timeout(30)

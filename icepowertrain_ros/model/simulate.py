@@ -395,8 +395,8 @@ class PlantModel:
             t_stop = t_end if armed.all() else min(t_end, st.t + REARM_WINDOW)
             status, t_new, x_new, ev, h, ns = RD.integrate(
                 st.x, st.t, t_stop, u, st.modes, self.P, self.consts, self.rtol, self.atol,
-                self.typical, self.jac_colors, self.jac_pattern, h, armed, self.dcv_bounds, sample_times[n_done:],
-                samples[n_done:], stats, jac, jac_ok, err_out)
+                self.typical, self.jac_colors, self.jac_pattern, h, armed, self.dcv_bounds,
+                sample_times[n_done:], samples[n_done:], stats, jac, jac_ok, err_out)
             jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))
