@@ -29,7 +29,10 @@ def test_repo_file_loads_with_the_paper_values():
     assert p.cvt.primary_radius_lower_bound_m == pytest.approx(0.03623 + 0.001)
     assert p.cvt.secondary_radius_upper_bound_m == pytest.approx(0.08325 - 0.001)
     assert p.cvt.primary_pressure_lower_bound_pa == 0.5e6
-    assert p.cvt.secondary_pressure_upper_bound_pa == 3.0e6  # the Table 3 start pressure
+    # the secondary bound lies just above the Table 3 start pressure (3.0 MPa), or the
+    # controller would release the secondary the moment it becomes active, and below
+    # ~3.25 MPa, above which the 5.5 MPa primary cannot hold the top ratio (kappa 2.85)
+    assert 3.0e6 < p.cvt.secondary_pressure_upper_bound_pa <= 3.2e6
     assert (p.tcc.pad_after_forward_lock_s, p.tcc.on_hold_s, p.tcc.off_hold_s) == (2.5, 5.0, 1.5)
     assert (p.tcc.lock_ratio_threshold, p.tcc.throttle_threshold_v) == (0.65, 3.5)
     assert (p.tcc.solenoid_on_voltage_v, p.sequencer.solenoid_on_voltage_v) == (5.0, 5.0)
