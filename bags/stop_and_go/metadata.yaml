@@ -14,7 +14,7 @@ rosbag2_bagfile_information:
     scenario: stop_and_go
     source: stop_and_go.yaml
     source_sha256: 
-      b273773b367541ec95b59ea360e121b115659194fba8468cef39757e3fd83e0b
+      e03fc63a5e2cd940faf76337b9cf4ca3c8c4f57ad49376655ba876fb388a3b1c
     status: complete
     ticks: '300'
   duration:

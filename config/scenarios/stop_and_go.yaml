@@ -17,7 +17,10 @@ inputs:
     interpolation: linear
     points:
       - [0.0, 5.0]      # XI: "5V input is given to the engine actuator as the starting voltage"
-      - [5.0, 5.0]      # XI: starting voltage through the 5 s gap until Neutral -> Drive; XII-B1 "the vehicle starts from rest"
+      - [2.5, 5.0]      # XI: the starting voltage while "the vehicular systems overcome an initial transient phase and settle down"
+      - [4.0, 2.5]      # assumed: back to the 2.5 V minimum running input (XI) before the gear change, as a driver engages Drive near idle (held at 5 V the engine free-revs to ~4000 rpm and the launch slips the belt)
+      - [5.0, 2.5]      # XI: gear mode Neutral -> Drive after the 5 s gap
+      - [6.0, 5.0]      # XII-B1: "the vehicle starts from rest"
       - [8.5, 5.0]      # XII-B1: the vehicle drives "and encounters a red traffic signal after a while"
       - [10.0, 2.0]     # XII-B1: "The vehicle comes to rest by applying brakes and reducing the engine actuator input to its idling input" (2 V idle, XI)
       - [17.5, 2.0]     # XII-B2: "The engine starts idling from around 12.5 seconds until the braking force diminishes at approximately 17.5 seconds"
