@@ -181,11 +181,17 @@ def test_a_recorded_graph_run_reads_like_an_offline_run(tmp_path):
         for ch in src.channels.values():
             g.publisher(ch.topic, ch.msgtype)
         g.wait_matched()
-        # raw bytes in file order (= the graph's order: state, /clock, commands, inputs)
+        # raw bytes in file order (= the graph's order: state, /clock, commands, inputs);
+        # before each /clock everything sent so far is taken in, as in the lockstep
+        # graph, where a tick's commands arrive before the plant publishes the next
+        # /clock (the executor's order across subscriptions is otherwise arbitrary)
         for i, (cid, _lt, data) in enumerate(src.messages):
-            g.pubs[src.channels[cid].topic].publish(bytes(data))
-            if i % 20 == 19:
-                g.spin(0.01)
+            topic = src.channels[cid].topic
+            if topic == '/clock':
+                end = time.monotonic() + 5.0
+                while g.recorder.messages < i and time.monotonic() < end:
+                    g.executor.spin_once(timeout_sec=0.01)
+            g.pubs[topic].publish(bytes(data))
         g.spin(1.5)
         assert g.recorder.messages == len(src.messages)
     finally:
