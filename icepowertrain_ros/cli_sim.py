@@ -12,6 +12,7 @@ then is kept; 2 a usage error (unknown scenario, bad option); 130 interrupted.
 """
 import datetime
 from pathlib import Path
+import shutil
 import sys
 import time
 
@@ -41,6 +42,12 @@ def add_arguments(parser):
                         help='step of the recorded plant state [s], dividing 0.1 '
                              '(default 0.01; 0 = at the 10 Hz ticks only)')
     parser.add_argument('--no-plots', action='store_true', help='do not render the figures')
+    parser.add_argument('--params-file', action='append', default=[], metavar='FILE.yaml',
+                        help='ROS 2 parameter file, as icepowertrain graph takes it: plant '
+                             'model parameters ("plant: {ros__parameters: {tcc: '
+                             '{static_friction: 0.12}}}") and controller parameters '
+                             '(cvt_controller, tcc_controller, clutch_sequencer) for this '
+                             'run; repeatable, later files win; copied into the run folder')
 
 
 def _fail(message, code):
@@ -89,11 +96,30 @@ def run(args):
     from icepowertrain_ros.control.closed_loop import ControllerSet
     from icepowertrain_ros.control.params import load_controller_params
     from icepowertrain_ros.io.runlog import BagRecorder
+    from icepowertrain_ros.model.params import load_groups, ParameterError
     from icepowertrain_ros.model.simulate import PlantModel
     from icepowertrain_ros.runner.offline import run_offline
+    from icepowertrain_ros.runner.params_file import load_params_files, ParamsFileError
 
-    controllers = ControllerSet(load_controller_params(), scenario)
-    model = PlantModel.from_config()
+    try:
+        if args.params_file:
+            groups = load_groups()
+            extra = load_params_files(args.params_file,
+                                      {sec: type(g).spec() for sec, g in groups.items()})
+            model = PlantModel(load_groups(overrides=extra.plant_overrides))
+            params = extra.controllers
+            if extra.ignored:
+                print(f'{_PROG}: not used offline (node settings of the graph): '
+                      f'{", ".join(extra.ignored)}', file=sys.stderr)
+        else:
+            model, params = PlantModel.from_config(), load_controller_params()
+    except (ParamsFileError, ParameterError) as exc:
+        return _fail(' '.join(str(exc).split()), 2)
+    controllers = ControllerSet(params, scenario)
+    if args.params_file:
+        (out / 'params').mkdir(parents=True, exist_ok=True)
+        for i, f in enumerate(args.params_file):
+            shutil.copyfile(f, out / 'params' / f'{i + 1}-{Path(f).name}')
     duration = scenario.duration_s if args.duration is None else args.duration
     recorder = BagRecorder(bag_dir, scenario.name, controllers.dt_s, sample_dt, duration)
     wall0 = time.perf_counter()

@@ -168,6 +168,17 @@ class Graph:
         self._resolve_scenario()
         for extra in o.params_files:   # refused here, before any process starts
             _load_params_file(extra)
+        if o.params_files:
+            # a misspelt model or controller parameter would be ignored by the node
+            # (ROS 2 drops undeclared overrides): check the keys as the offline run does
+            from icepowertrain_ros.model.params import load_groups, ParameterError
+            from icepowertrain_ros.runner.params_file import load_params_files
+            try:
+                groups = load_groups()
+                load_params_files(o.params_files,
+                                  {sec: type(g).spec() for sec, g in groups.items()})
+            except ParameterError as exc:
+                raise ValueError(str(exc)) from None
         self.run_dir = Path(o.out_dir) if o.out_dir else self._default_run_dir()
         self.record = recorder_available() if o.record is None else bool(o.record)
         self.dt = 0.1   # control period (config/graph.yaml, config/controllers.yaml)

@@ -157,3 +157,11 @@ def test_a_bad_params_file_is_refused_before_anything_starts(tmp_path):
     res = run_cli(['graph', SCENARIO, '--params-file', str(tmp_path / 'missing.yaml')],
                   timeout=25)
     assert res.returncode == 2 and 'cannot read' in res.stderr
+    # a misspelt parameter would be dropped silently by the node (ROS 2 ignores
+    # undeclared overrides): refused here, naming it
+    typo = tmp_path / 'typo.yaml'
+    typo.write_text('plant:\n  ros__parameters:\n    tcc: {static_frictoin: 0.1}\n')
+    res = run_cli(['graph', SCENARIO, '--params-file', str(typo), '--out',
+                   str(tmp_path / 'run')], timeout=25)
+    assert res.returncode == 2 and 'tcc.static_frictoin does not exist' in res.stderr
+    assert not (tmp_path / 'run').exists()

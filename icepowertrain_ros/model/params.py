@@ -189,6 +189,8 @@ def load_groups(directory=None, overrides=None):
     Returns ``{section: ParamGroup}``. ``overrides`` maps ``'section.name'`` to
     a new value (validated like the file values).
     """
+    from . import simulate  # noqa: F401 - registers every group (the subsystems and the solver)
+
     directory = Path(directory) if directory else default_config_dir() / 'plant'
     files = sorted(directory.glob('*.yaml'))
     if not files:

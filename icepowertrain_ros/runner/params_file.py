@@ -1,0 +1,111 @@
+# Copyright 2026 The icepowertrain_ros authors
+# SPDX-License-Identifier: Apache-2.0
+"""ROS 2 parameter files for offline runs: the same files ``icepowertrain graph`` takes.
+
+A file holds ``<node>: {ros__parameters: {...}}`` blocks (node keys may carry a
+namespace or ``/**/``; the last path component names the node). For an offline
+run (``icepowertrain sim --params-file``):
+
+* ``plant``: every model parameter, nested (``tcc: {static_friction: 0.12}``)
+  or dotted (``tcc.static_friction: 0.12``), becomes an override of the
+  ``config/plant`` value, validated like the file values (unit range, sign). A
+  key under a model section that is no parameter of it is an error. The plant
+  node's own settings (``mode``, ``lockstep.timeout_s``, ...) have no meaning
+  offline: they are reported as ignored.
+* ``cvt_controller``, ``tcc_controller``, ``clutch_sequencer``: merged over
+  ``config/controllers.yaml`` and validated as a whole (an unknown key or a bad
+  value is an error naming it).
+* any other node (``scenario_player``, ``recorder``, ...): reported as ignored.
+
+Later files win, as with ROS 2 ``--params-file``.
+"""
+import copy
+from pathlib import Path
+
+import yaml
+
+__all__ = ['OfflineParams', 'ParamsFileError', 'load_params_files']
+
+
+class ParamsFileError(ValueError):
+    """A parameter file that cannot be applied; the message names the file and key."""
+
+
+class OfflineParams:
+    """What parameter files change in an offline run."""
+
+    def __init__(self, plant_overrides, controllers, ignored):
+        self.plant_overrides = plant_overrides   # {'section.name': value}
+        self.controllers = controllers           # ControllerParams
+        self.ignored = ignored                   # ['node: key', ...]
+
+
+def _read(path):
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except OSError as exc:
+        raise ParamsFileError(f'parameter file {path}: cannot read ({exc.strerror})') from None
+    except yaml.YAMLError as exc:
+        raise ParamsFileError(f'parameter file {path}: not valid YAML '
+                              f'({" ".join(str(exc).split())})') from None
+    if data is None:
+        return {}
+    if not (isinstance(data, dict) and all(
+            isinstance(b, dict) and set(b) == {'ros__parameters'}
+            and isinstance(b['ros__parameters'], dict) for b in data.values())):
+        raise ParamsFileError(f'parameter file {path}: expected "<node>: {{ros__parameters: '
+                              '...}}" blocks (a ROS 2 parameter file)')
+    return data
+
+
+def _flatten(block, prefix=''):
+    out = {}
+    for key, value in block.items():
+        name = f'{prefix}{key}'
+        if isinstance(value, dict):
+            out.update(_flatten(value, name + '.'))
+        else:
+            out[name] = value
+    return out
+
+
+def load_params_files(paths, plant_sections):
+    """Read ``paths`` (in order); return :class:`OfflineParams`.
+
+    ``plant_sections`` maps each model section to the names of its parameters
+    (``{sec: group.spec()}`` of the loaded groups).
+    """
+    from icepowertrain_ros.control.params import (
+        ControllerParamError, NODE_NAMES, controller_params_from_dict, default_controllers_path)
+
+    base_path = default_controllers_path()
+    controllers = copy.deepcopy(_read(base_path))
+    overrides, ignored = {}, []
+    for path in paths:
+        for key, block in _read(path).items():
+            node = str(key).rstrip('/').rsplit('/', 1)[-1]
+            values = block['ros__parameters']
+            if node == 'plant':
+                for name, value in _flatten(values).items():
+                    sec, _, param = name.partition('.')
+                    if sec in plant_sections:
+                        if param not in plant_sections[sec]:
+                            raise ParamsFileError(
+                                f'parameter file {path}: plant parameter {name} does not exist '
+                                f'(section {sec}: {", ".join(sorted(plant_sections[sec]))})')
+                        if isinstance(value, bool) or not isinstance(value, (int, float)):
+                            raise ParamsFileError(f'parameter file {path}: plant parameter '
+                                                  f'{name} must be a number, got {value!r}')
+                        overrides[name] = float(value)
+                    else:
+                        ignored.append(f'plant: {name}')
+            elif node in NODE_NAMES:
+                controllers[node]['ros__parameters'].update(values)
+            else:
+                ignored.extend(f'{node}: {name}' for name in _flatten(values))
+    try:
+        params = controller_params_from_dict(
+            controllers, f'{base_path} with {", ".join(str(p) for p in paths)}')
+    except ControllerParamError as exc:
+        raise ParamsFileError(str(exc)) from None
+    return OfflineParams(overrides, params, ignored)
