@@ -142,9 +142,21 @@ class InProcessGraph:
             self.executor.spin_once(timeout_sec=0.02)
 
     def run_to_end(self, timeout_s=40.0):
-        """Spin until the plant has finished; drain the probe; return the exit code."""
+        """Spin until the plant has finished; drain the probe; return the exit code.
+
+        The probe is drained until nothing new came for 0.3 s (at most 10 s): on a
+        loaded machine the last samples can arrive well after the plant is done.
+        """
         self.spin_until(lambda: self.plant.exit_code is not None, timeout_s)
-        self.spin_for(0.3)
+        p = self.probe
+        count = -1
+        end = time.monotonic() + 10.0
+        quiet_since = time.monotonic()
+        while time.monotonic() < end and time.monotonic() - quiet_since < 0.3:
+            self.executor.spin_once(timeout_sec=0.02)
+            n = len(p.states) + len(p.applied) + len(p.events) + len(p.gear)
+            if n != count:
+                count, quiet_since = n, time.monotonic()
         return self.plant.exit_code
 
     def close(self):
