@@ -12,7 +12,11 @@ or a bag folder), ``duration`` (simulated s; empty = the scenario's), ``namespac
 factor in realtime mode), ``sample_dt`` (plant/state sample step, s),
 ``on_timeout`` (hold | stop), ``private_clock`` (remap /clock into the
 namespace, for several vehicles in one domain), ``record`` (auto | true |
-false: start the recorder node, when the package has one).
+false: start the recorder node, when the package has one), ``params_file``
+(extra parameter files, comma-separated: each node's block is applied after
+its config block and before the scenario's settings, as ``icepowertrain graph
+--params-file`` does; a misspelt plant or controller parameter stops the launch
+with its name instead of being dropped by the node).
 
 Every node gets its block of ``config/graph.yaml`` / ``config/controllers.yaml``
 (passed as dictionaries, so they apply in any namespace), the scenario's
@@ -48,6 +52,8 @@ ARGUMENTS = (
     ('on_timeout', 'hold', 'lockstep: hold or stop when a command source is silent'),
     ('private_clock', 'false', 'remap /clock to <namespace>/clock'),
     ('record', 'auto', 'auto, true or false: start the recorder node'),
+    ('params_file', '', 'extra ROS 2 parameter file(s), comma-separated, applied after the '
+     'config files (plant model and controller parameters are checked first)'),
 )
 
 
@@ -86,11 +92,23 @@ def _setup(context):
     cfg = _config_dir()
     graph = _blocks(os.path.join(cfg, 'graph.yaml'))
     ctl = _blocks(os.path.join(cfg, 'controllers.yaml'))
+    extra_files = [f.strip() for f in arg['params_file'].split(',') if f.strip()]
+    if extra_files:
+        from icepowertrain_ros.model.params import load_groups
+        from icepowertrain_ros.runner.params_file import load_params_files
+        groups = load_groups()
+        load_params_files(extra_files, {sec: type(g).spec() for sec, g in groups.items()})
+    user_blocks = {}
+    for f in extra_files:   # later files win
+        for name, block in _blocks(f).items():
+            user_blocks.setdefault(name, []).append(block)
     remaps = [('/clock', f'{ns}/clock')] if _bool(arg['private_clock']) else []
     record = (importlib.util.find_spec('icepowertrain_ros.nodes.recorder_node') is not None
               if arg['record'] == 'auto' else _bool(arg['record']))
 
     def node(name, params, extra_remaps=()):
+        # the config block, the user's blocks, then the scenario's settings
+        params = params[:1] + user_blocks.get(name, []) + params[1:]
         return Node(package=PACKAGE, executable=name, name=name, namespace=ns,
                     parameters=params, remappings=remaps + list(extra_remaps),
                     output='screen', emulate_tty=True)
@@ -110,7 +128,7 @@ def _setup(context):
     actions.append(node('scenario_player', [graph['scenario_player'], {
         'use_sim_time': True, 'source': kind, 'scenario': spec}]))
     if record:
-        actions.append(node('recorder', [{'use_sim_time': True, 'scenario': source.name}]))
+        actions.append(node('recorder', [{}, {'use_sim_time': True, 'scenario': source.name}]))
     actions.append(RegisterEventHandler(OnProcessExit(
         target_action=plant, on_exit=[Shutdown(reason='the plant has ended the run')])))
     return actions

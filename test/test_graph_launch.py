@@ -97,6 +97,25 @@ def test_the_launch_file_builds_the_graph(launch_module):
     assert ('recorder' in with_rec) == recorder_available()
 
 
+def test_a_params_file_reaches_its_nodes_and_a_misspelt_key_stops_the_launch(launch_module,
+                                                                            tmp_path):
+    f = tmp_path / 'extra.yaml'
+    f.write_text('/**/plant:\n  ros__parameters:\n    tcc: {static_friction: 0.12}\n'
+                 '    duration_s: 99.0\n'
+                 'tcc_controller:\n  ros__parameters: {lock_ratio_threshold: 0.7}\n')
+    nodes, _ = _nodes(launch_module, scenario='stop_and_go', params_file=str(f))
+    plant = _params(nodes['plant'])
+    assert plant['tcc'] == {'static_friction': 0.12}
+    assert plant['lockstep']['timeout_s'] == 5.0            # the config block stays
+    assert plant['duration_s'] == 30.0                       # the scenario's settings win
+    assert _params(nodes['tcc_controller'])['lock_ratio_threshold'] == 0.7
+    assert _params(nodes['cvt_controller'])['dcv_on_voltage_v'] == 10.0
+    typo = tmp_path / 'typo.yaml'
+    typo.write_text('plant:\n  ros__parameters:\n    tcc: {static_frictoin: 0.12}\n')
+    with pytest.raises(ValueError, match='tcc.static_frictoin does not exist'):
+        _nodes(launch_module, scenario='stop_and_go', params_file=str(typo))
+
+
 def test_setup_installs_the_launch_file():
     text = (ROOT / 'setup.py').read_text()
     assert "glob('launch/*.launch.py')" in text
