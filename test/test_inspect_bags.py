@@ -186,3 +186,25 @@ def test_cli_inspect_errors_are_one_line(tmp_path):
         assert r.returncode == code, (path, r.returncode, r.stdout, r.stderr)
         assert words in r.stderr and r.stderr.count('\n') == 1, r.stderr
         assert 'Traceback' not in r.stderr
+
+
+def test_cvt_steps_label_the_ratios_the_cvt_settles_on_or_is_asked_for():
+    from icepowertrain_ros.io.inspect import cvt_steps
+    from icepowertrain_ros.model import layout as L
+    from icepowertrain_ros.runner.record import RunRecord
+
+    # a bag (no desired ratio): the times the geometric ratio settled, 0.3 s in the band
+    rec = RunRecord.empty('x', 0.1, 0.01, n_samples=1001, n_ticks=100)
+    rec.t = np.round(0.01 * np.arange(1001), 9)
+    path = np.interp(rec.t, [0.0, 2.0, 3.0, 5.0, 6.0, 8.0, 8.2, 10.0],
+                     [0.4352, 0.4352, 0.67, 0.67, 0.93, 0.93, 0.80, 0.80])
+    rec.x[:, L.R_G] = path
+    steps = cvt_steps(rec)
+    assert [name for _t, name in steps] == ['2nd', '3rd']   # 0.80 is no step of (39)
+    # entering the 1 % band on the ramps: 0.99 x 0.67 at 2.971 s, 0.99 x 0.93 at 5.964 s
+    assert steps[0][0] == pytest.approx(2.98, abs=0.006)
+    assert steps[1][0] == pytest.approx(5.97, abs=0.006)
+    # an offline record: the desired-ratio changes, at their ticks
+    rec.tick_t = np.round(0.1 * np.arange(100), 9)
+    rec.desired_ratio = np.where(rec.tick_t < 4.0, 0.4352, np.where(rec.tick_t < 7.0, 1.215, 0.67))
+    assert cvt_steps(rec) == [(pytest.approx(4.0), '4th'), (pytest.approx(7.0), '2nd')]

@@ -528,6 +528,20 @@ def _cvt_events(record):
     return out
 
 
+def cvt_steps(record):
+    """``[(t, '1st' .. '5th'), ...]``: when the CVT took each step of (39).
+
+    The desired-ratio changes when the record has them (an offline run), else the
+    times the geometric ratio settled on a step (a bag), as in :func:`run_events`.
+    """
+    out = []
+    for ev in _cvt_events(record):
+        for name in _ORDINAL:
+            if ev.text.endswith(f'({name})'):
+                out.append((ev.t, name))
+    return out
+
+
 def _motion_events(t, v, threshold):
     out = []
     if not len(t):

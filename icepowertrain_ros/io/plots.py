@@ -103,6 +103,20 @@ def _mark_events(ax, run, words, label):
         ax.axvline(t, color='0.45', lw=0.7, ls=':', label=label if i == 0 else None)
 
 
+def _mark_cvt_steps(axes, run):
+    """The paper's Fig. 7/8 labels: 1st..5th (the steps of eq. 39) where the CVT takes them."""
+    from icepowertrain_ros.io.inspect import cvt_steps
+
+    steps = cvt_steps(run)
+    for a in axes:
+        for t, _name in steps:
+            a.axvline(t, color='0.6', lw=0.6, ls='--')
+    top = axes[0]
+    for t, name in steps:
+        top.annotate(name, (t, 1.0), xycoords=('data', 'axes fraction'), xytext=(2, -2),
+                     textcoords='offset points', va='top', fontsize=7, color='0.3')
+
+
 def _voltage_axis(ax, what):
     ax.set_ylabel(f'{what}\n[V]')
     ax.set_ylim(-0.5, None)
@@ -194,6 +208,7 @@ def _dcv_figure(run, side, figs):
     _line(ax[2, 0], run, f'{side}_dcv_spool_position_m', MM, color='C1',
           label='spool position (23.5 mm = hold centre)')
     ax[2, 0].set_ylabel('spool position\n[mm]')
+    _mark_cvt_steps(ax[:, 0], run)
     _title(fig, run, f'{side.capitalize()} DCV: solenoid inputs and spool displacement', figs)
     _finish(ax, run)
     return fig
