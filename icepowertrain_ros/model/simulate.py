@@ -32,7 +32,7 @@ from .brake import brake_initial_state
 from .dcv import dcv_initial_state, dcv_mode_boundaries
 from .params import load_groups, ParamGroup, param, register_group
 
-# Switching functions: 5 lockable elements, then 8 boundaries per DCV.
+# Switching functions: 5 lockable elements, 8 boundaries per DCV, then the 2 tyre kinks.
 N_LOCKABLE = PL.N_LOCKABLE
 N_DCV_BOUNDS = PL.N_DCV_BOUNDS
 N_SWITCH = PL.N_SWITCH

@@ -367,7 +367,8 @@ class RecorderNode(Node):
             self._conns[topic] = conn
         self._writer.write(conn, max(0, int(stamp)), bytes(data))
         self.messages += 1
-        if msgtype == 'std_msgs/msg/String' and topic.endswith('plant/events'):
+        if (msgtype == 'std_msgs/msg/String' and topic.endswith('plant/events')
+                and b'[error]' in bytes(data)):   # the CDR holds the text as is
             self._note_run_end(data)
 
     def _note_run_end(self, data):
