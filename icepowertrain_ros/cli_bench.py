@@ -1,9 +1,9 @@
 # Copyright 2026 The icepowertrain_ros authors
 # SPDX-License-Identifier: Apache-2.0
 """``icepowertrain bench``: measured speed figures (real-time factors, evaluations)."""
-from icepowertrain_ros.bench import graph_bench, plant_drive
+from icepowertrain_ros.bench import closed_loop, graph_bench, plant_drive
 
-BENCHES = {'plant': plant_drive, 'graph': graph_bench}
+BENCHES = {'plant': plant_drive, 'loop': closed_loop, 'graph': graph_bench}
 
 
 def add_arguments(parser):
