@@ -96,17 +96,15 @@ def run(args):
     from icepowertrain_ros.control.closed_loop import ControllerSet
     from icepowertrain_ros.control.params import load_controller_params
     from icepowertrain_ros.io.runlog import BagRecorder
-    from icepowertrain_ros.model.params import load_groups, ParameterError
+    from icepowertrain_ros.model.params import ParameterError
     from icepowertrain_ros.model.simulate import PlantModel
     from icepowertrain_ros.runner.offline import run_offline
     from icepowertrain_ros.runner.params_file import load_params_files, ParamsFileError
 
     try:
         if args.params_file:
-            groups = load_groups()
-            extra = load_params_files(args.params_file,
-                                      {sec: type(g).spec() for sec, g in groups.items()})
-            model = PlantModel(load_groups(overrides=extra.plant_overrides))
+            extra = load_params_files(args.params_file)
+            model = PlantModel(extra.groups)
             params = extra.controllers
             if extra.ignored:
                 print(f'{_PROG}: not used offline (node settings of the graph): '

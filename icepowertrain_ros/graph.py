@@ -68,7 +68,9 @@ def params_for_any_namespace(src, dst):
     """
     import yaml
 
-    data = _load_params_file(src)
+    from icepowertrain_ros.runner.params_file import read_params_file
+
+    data = read_params_file(src)
     out = {}
     for key, block in (data or {}).items():
         k = str(key)
@@ -76,23 +78,6 @@ def params_for_any_namespace(src, dst):
     Path(dst).write_text(f'# generated from {src} (keys match any namespace)\n'
                          + yaml.safe_dump(out, sort_keys=False))
     return Path(dst)
-
-
-def _load_params_file(src):
-    """Read a ROS 2 parameter file; ValueError naming the file if it is not one."""
-    import yaml
-
-    try:
-        data = yaml.safe_load(Path(src).read_text())
-    except OSError as exc:
-        raise ValueError(f'parameter file {src}: cannot read ({exc.strerror})') from None
-    except yaml.YAMLError as exc:
-        raise ValueError(f'parameter file {src}: not valid YAML ({exc})') from None
-    if data is not None and not (isinstance(data, dict) and all(
-            isinstance(b, dict) and 'ros__parameters' in b for b in data.values())):
-        raise ValueError(f'parameter file {src}: expected "<node>: {{ros__parameters: ...}}" '
-                         'blocks (a ROS 2 parameter file)')
-    return data
 
 
 @dataclasses.dataclass
@@ -166,19 +151,12 @@ class Graph:
         self.logs = {}
         self.exit_codes = {}
         self._resolve_scenario()
-        for extra in o.params_files:   # refused here, before any process starts
-            _load_params_file(extra)
         if o.params_files:
-            # a misspelt model or controller parameter would be ignored by the node
-            # (ROS 2 drops undeclared overrides): check the keys as the offline run does
-            from icepowertrain_ros.model.params import load_groups, ParameterError
+            # refused here, before any process starts: a file that is none, and a
+            # misspelt model or controller parameter, which the node would ignore
+            # (ROS 2 drops undeclared overrides); checked as the offline run does
             from icepowertrain_ros.runner.params_file import load_params_files
-            try:
-                groups = load_groups()
-                load_params_files(o.params_files,
-                                  {sec: type(g).spec() for sec, g in groups.items()})
-            except ParameterError as exc:
-                raise ValueError(str(exc)) from None
+            load_params_files(o.params_files)
         self.run_dir = Path(o.out_dir) if o.out_dir else self._default_run_dir()
         self.record = recorder_available() if o.record is None else bool(o.record)
         self.dt = 0.1   # control period (config/graph.yaml, config/controllers.yaml)

@@ -94,10 +94,8 @@ def _setup(context):
     ctl = _blocks(os.path.join(cfg, 'controllers.yaml'))
     extra_files = [f.strip() for f in arg['params_file'].split(',') if f.strip()]
     if extra_files:
-        from icepowertrain_ros.model.params import load_groups
         from icepowertrain_ros.runner.params_file import load_params_files
-        groups = load_groups()
-        load_params_files(extra_files, {sec: type(g).spec() for sec, g in groups.items()})
+        load_params_files(extra_files)   # a misspelt key stops the launch, naming it
     user_blocks = {}
     for f in extra_files:   # later files win
         for name, block in _blocks(f).items():

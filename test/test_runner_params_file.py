@@ -10,13 +10,7 @@ import pytest
 
 from icepowertrain_ros import cli
 from icepowertrain_ros.io.runlog import read_run
-from icepowertrain_ros.model.params import load_groups
 from icepowertrain_ros.runner.params_file import load_params_files, ParamsFileError
-
-
-@pytest.fixture(scope='module')
-def sections():
-    return {sec: type(g).spec() for sec, g in load_groups().items()}
 
 
 def write(tmp_path, name, text):
@@ -25,21 +19,20 @@ def write(tmp_path, name, text):
     return path
 
 
-def test_plant_and_controller_parameters_are_taken_and_node_settings_reported(tmp_path,
-                                                                            sections):
+def test_plant_and_controller_parameters_are_taken_and_node_settings_reported(tmp_path):
     f = write(tmp_path, 'a.yaml', (
         '/vehicle_1/plant:\n  ros__parameters:\n    mode: realtime\n'
         '    vehicle: {mass: 2400.0}\n    tcc.static_friction: 0.12\n'
         '/**/tcc_controller:\n  ros__parameters: {lock_ratio_threshold: 0.9}\n'
         'scenario_player:\n  ros__parameters: {lookahead_ticks: 0}\n'))
-    p = load_params_files([f], sections)
+    p = load_params_files([f])
     assert p.plant_overrides == {'vehicle.mass': 2400.0, 'tcc.static_friction': 0.12}
     assert p.controllers.tcc.lock_ratio_threshold == 0.9
     assert p.controllers.cvt.shift_ratios[-1] == 1.6639          # the rest from the file
     assert sorted(p.ignored) == ['plant: mode', 'scenario_player: lookahead_ticks']
     # later files win
     g = write(tmp_path, 'b.yaml', 'plant:\n  ros__parameters:\n    vehicle: {mass: 1500.0}\n')
-    assert load_params_files([f, g], sections).plant_overrides['vehicle.mass'] == 1500.0
+    assert load_params_files([f, g]).plant_overrides['vehicle.mass'] == 1500.0
 
 
 @pytest.mark.parametrize('text, words', [
@@ -53,11 +46,11 @@ def test_plant_and_controller_parameters_are_taken_and_node_settings_reported(tm
     ('plant: {vehicle: {mass: 2400.0}}\n', 'a ROS 2 parameter file'),
     ('plant: [1, 2\n', 'not valid YAML'),
 ])
-def test_what_cannot_be_applied_is_refused_with_its_name(tmp_path, sections, text, words):
+def test_what_cannot_be_applied_is_refused_with_its_name(tmp_path, text, words):
     with pytest.raises(ParamsFileError, match=words.replace('[', r'\[')):
-        load_params_files([write(tmp_path, 'bad.yaml', text)], sections)
+        load_params_files([write(tmp_path, 'bad.yaml', text)])
     with pytest.raises(ParamsFileError, match='cannot read'):
-        load_params_files([tmp_path / 'missing.yaml'], sections)
+        load_params_files([tmp_path / 'missing.yaml'])
 
 
 def test_a_heavier_car_from_a_params_file_is_slower_and_the_file_is_kept(capsys, tmp_path):

@@ -38,7 +38,7 @@ import numpy as np
 
 from icepowertrain_ros.model import layout as L
 from icepowertrain_ros.runner.observation import plant_state_fields, tick_of_time
-from icepowertrain_ros.runner.record import RunRecord, parse_event_line
+from icepowertrain_ros.runner.record import error_of_event, parse_event_line, RunRecord
 
 __all__ = ['TOPICS', 'BagRecorder', 'write_run', 'read_run', 'find_bag']
 
@@ -489,11 +489,11 @@ def _to_record(decoded, info, truncated, source):
     status = info.get('status', 'truncated' if truncated else 'unknown')
     for _lt, m in sorted(decoded['events'], key=lambda e: e[0]):
         ev = parse_event_line(m.data)
-        if ev.switch == 'error':
-            rec.error = ev.text.split(': ', 1)[-1]
-            rec.error_time = ev.t
+        err = error_of_event(ev)
+        if err is not None:
+            rec.error, rec.error_time = err[1], ev.t
             if status in ('unknown', 'truncated'):
-                status = ev.text.split(':', 1)[0]
+                status = err[0]
             continue
         rec.events.append(ev)
     rec.error = info.get('error', rec.error)

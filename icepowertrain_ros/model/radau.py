@@ -398,8 +398,9 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
             for i in range(n):
                 scale[i] = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
             err = rms(e, scale)
-            for i in range(n):
-                err_out[i] = (e[i] / scale[i]) ** 2
+            if err > 1.0:   # only a rejected step can end in a collapse: keep its errors
+                for i in range(n):
+                    err_out[i] = (e[i] / scale[i]) ** 2
             safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + n_iter)
             if rejected and err > 1.0:
                 f_e = _fun(y + e, u, modes, P, consts, nfev)

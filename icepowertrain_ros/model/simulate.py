@@ -139,18 +139,16 @@ class PlantModel:
     """The aggregated powertrain with its parameters; stateless apart from them.
 
     ``rtol`` / ``atol_scale`` default to the ``solver`` section of the
-    parameter files (without one: 1e-4 / 1e-6).
+    parameter files (config/plant/solver.yaml).
     """
 
     def __init__(self, groups, rtol=None, atol_scale=None):
-        solver = groups.get('solver')
-        if rtol is None:
-            rtol = solver.relative_tolerance if solver is not None else 1e-4
-        if atol_scale is None:
-            atol_scale = solver.absolute_tolerance_scale if solver is not None else 1e-6
-        missing = [s for s in PL.PARAM_SECTIONS if s not in groups]
+        missing = [s for s in PL.PARAM_SECTIONS + ('solver',) if s not in groups]
         if missing:
             raise ValueError(f'missing parameter sections: {", ".join(missing)}')
+        solver = groups['solver']
+        rtol = solver.relative_tolerance if rtol is None else rtol
+        atol_scale = solver.absolute_tolerance_scale if atol_scale is None else atol_scale
         self.groups = groups
         self.P = tuple(groups[s].as_tuple() for s in PL.PARAM_SECTIONS)
         cv = self.P[PL.K_CVT]

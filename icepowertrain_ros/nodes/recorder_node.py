@@ -376,12 +376,11 @@ class RecorderNode(Node):
         from rclpy.serialization import deserialize_message
         from std_msgs.msg import String
 
-        from icepowertrain_ros.runner.record import parse_event_line
+        from icepowertrain_ros.runner.record import error_of_event, parse_event_line
 
-        ev = parse_event_line(deserialize_message(bytes(data), String).data)
-        if ev.switch == 'error':
-            status, _, message = ev.text.partition(': ')
-            self.run_status, self.run_error = status, message
+        err = error_of_event(parse_event_line(deserialize_message(bytes(data), String).data))
+        if err is not None:
+            self.run_status, self.run_error = err
 
     def flush(self):
         """Close the pending MCAP chunk and flush the file (what a SIGKILL cannot take)."""

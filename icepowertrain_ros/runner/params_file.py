@@ -24,7 +24,7 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ['OfflineParams', 'ParamsFileError', 'load_params_files']
+__all__ = ['OfflineParams', 'ParamsFileError', 'load_params_files', 'read_params_file']
 
 
 class ParamsFileError(ValueError):
@@ -34,13 +34,18 @@ class ParamsFileError(ValueError):
 class OfflineParams:
     """What parameter files change in an offline run."""
 
-    def __init__(self, plant_overrides, controllers, ignored):
+    def __init__(self, plant_overrides, groups, controllers, ignored):
         self.plant_overrides = plant_overrides   # {'section.name': value}
+        self.groups = groups                     # {section: ParamGroup}, overrides applied
         self.controllers = controllers           # ControllerParams
         self.ignored = ignored                   # ['node: key', ...]
 
 
-def _read(path):
+def read_params_file(path):
+    """Read a ROS 2 parameter file: ``{node key: {ros__parameters: ...}}``.
+
+    ParamsFileError (a ValueError) naming the file if it cannot be read or is not one.
+    """
     try:
         data = yaml.safe_load(Path(path).read_text())
     except OSError as exc:
@@ -69,20 +74,19 @@ def _flatten(block, prefix=''):
     return out
 
 
-def load_params_files(paths, plant_sections):
-    """Read ``paths`` (in order); return :class:`OfflineParams`.
-
-    ``plant_sections`` maps each model section to the names of its parameters
-    (``{sec: group.spec()}`` of the loaded groups).
-    """
+def load_params_files(paths):
+    """Read ``paths`` (in order) over the config files; return :class:`OfflineParams`."""
     from icepowertrain_ros.control.params import (
         ControllerParamError, NODE_NAMES, controller_params_from_dict, default_controllers_path)
+    from icepowertrain_ros.model import simulate  # noqa: F401 - registers every model group
+    from icepowertrain_ros.model.params import load_groups, ParameterError, registered_groups
 
+    plant_sections = {sec: cls.spec() for sec, cls in registered_groups().items()}
     base_path = default_controllers_path()
-    controllers = copy.deepcopy(_read(base_path))
+    controllers = copy.deepcopy(read_params_file(base_path))
     overrides, ignored = {}, []
     for path in paths:
-        for key, block in _read(path).items():
+        for key, block in read_params_file(path).items():
             node = str(key).rstrip('/').rsplit('/', 1)[-1]
             values = block['ros__parameters']
             if node == 'plant':
@@ -104,8 +108,9 @@ def load_params_files(paths, plant_sections):
             else:
                 ignored.extend(f'{node}: {name}' for name in _flatten(values))
     try:
+        groups = load_groups(overrides=overrides)   # the values checked like the files'
         params = controller_params_from_dict(
             controllers, f'{base_path} with {", ".join(str(p) for p in paths)}')
-    except ControllerParamError as exc:
+    except (ControllerParamError, ParameterError) as exc:
         raise ParamsFileError(str(exc)) from None
-    return OfflineParams(overrides, params, ignored)
+    return OfflineParams(overrides, groups, params, ignored)

@@ -24,7 +24,8 @@ import numpy as np
 from icepowertrain_ros.model import layout as L
 from icepowertrain_ros.runner.observation import CLUTCH_STATE_FIELDS, clutch_states
 
-__all__ = ['Event', 'RunRecord', 'describe_switch', 'parse_event_line', 'TICK_FIELDS']
+__all__ = ['Event', 'RunRecord', 'describe_switch', 'error_of_event', 'parse_event_line',
+           'TICK_FIELDS']
 
 _MODE_WORDS = {
     'tcc_locked': ('tcc locked', 'tcc unlocked'),
@@ -77,6 +78,17 @@ class Event:
     def changed_modes(self):
         """True if the event changed a mode (not a bare zero crossing or DCV boundary)."""
         return any(word in self.text for pair in _MODE_WORDS.values() for word in pair)
+
+
+def error_of_event(ev):
+    """``(status, message)`` of a run-ending ``t=..., <status>: <message> [error]`` event.
+
+    None for any other event.
+    """
+    if ev.switch != 'error':
+        return None
+    status, _, message = ev.text.partition(': ')
+    return status, message
 
 
 def parse_event_line(line):
