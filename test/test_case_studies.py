@@ -135,7 +135,14 @@ def test_traffic_cvt_steps_up_through_its_five_ratios_and_back_down(traffic):
     v = arr(traffic, 'vehicle_speed_m_s')
     congested = (t > 128.0) & (t < 136.0)
     assert 1.0 < v[congested].min() and v[congested].max() < 6.0   # ~4-20 km/h
-    assert r[np.searchsorted(t, 140.0)] < r[np.searchsorted(t, 115.0)] - 0.5
+    # On the way down the ratio passes 4th, 3rd and 2nd in that order and is below
+    # 2nd by 140 s (measured 0.59; with a 0.5 MPa secondary lower bound the
+    # cylinders cycled rail to rail and it was still 1.04).
+    after = t > 115.0
+    crossed = [t[after][np.nonzero(r[after] < target)[0][0]] for target in RATIOS[3:0:-1]
+               if (r[after] < target).any()]
+    assert len(crossed) == 3 and crossed == sorted(crossed)
+    assert r[np.searchsorted(t, 140.0)] < RATIOS[1]
 
 
 def test_traffic_engine_speed_dips_at_every_upshift(traffic):
@@ -183,7 +190,10 @@ def test_traffic_tc_torque_ratio_spikes_at_engagement_while_speed_ratio_dips(tra
     sr = arr(traffic, 'tc_speed_ratio')
     m = (t > 5.0) & (t < 7.0)
     assert tr[m].max() > 1.5 and sr[m].min() < 0.4
-    steady = (t > 40.0) & (t < 50.0)  # locked, cruising
+    # TCC locked, cruising on the top ratio (during the upshifts the TCC's
+    # damper twist lets the two speeds differ by ~0.1 %)
+    steady = (t > 60.0) & (t < 110.0)
+    assert (arr(traffic, 'tcc_locked')[steady] == 1).all()
     assert np.all(np.abs(sr[steady] - 1.0) < 1e-3)
 
 
