@@ -57,6 +57,9 @@ def add_arguments(parser):
                              'config/graph.yaml and config/controllers.yaml; repeatable, '
                              'later files win (e.g. a plant parameter: "plant: '
                              '{ros__parameters: {tcc: {static_friction: 0.12}}}")')
+    parser.add_argument('--executor', choices=('events', 'single'), default=None,
+                        help="every node's executor: events (rclpy's EventsExecutor, the "
+                             'nodes\' default) or single (SingleThreadedExecutor)')
     parser.add_argument('--save-history', default=None, metavar='FILE.npz',
                         help='write the state history received from the plant (decoded '
                              'values) to FILE.npz')
@@ -87,7 +90,8 @@ def run(args):
         sample_dt_s=sample_dt, on_timeout=args.on_timeout, timeout_s=args.timeout,
         record=False if args.no_record else None, out_dir=args.out,
         log_to_screen=args.log_to_screen, stop_timeout_s=args.stop_timeout,
-        capture=bool(args.save_history), params_files=tuple(args.params_file))
+        capture=bool(args.save_history), params_files=tuple(args.params_file),
+        executor=args.executor)
     try:
         graph = Graph(opts)
     except (SourceError, ValueError) as exc:

@@ -103,6 +103,7 @@ class GraphOptions:
     node_params: dict = dataclasses.field(default_factory=dict)   # node -> {name: value}
     params_files: tuple = ()        # extra ROS 2 parameter files, after config/*.yaml
     nodes: tuple = None             # subset of NODE_MODULES to start (default all)
+    executor: str = None            # 'events' | 'single' for every node; None: the nodes' own
 
 
 @dataclasses.dataclass
@@ -237,6 +238,8 @@ class Graph:
         elif name == 'recorder':
             p.update({'output_path': str(self.bag_path.resolve()),
                       'scenario': self.source.name})
+        if o.executor is not None:
+            p['executor'] = o.executor
         p.update(o.node_params.get(name, {}))
         return p
 

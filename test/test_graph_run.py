@@ -54,6 +54,23 @@ def test_lockstep_history_equals_the_offline_run(graph_run):
     assert_equals_offline(h, SCENARIO, DURATION)
 
 
+@pytest.mark.timeout(90)
+def test_the_lockstep_history_does_not_depend_on_the_executor(tmp_path):
+    # the nodes spin rclpy's EventsExecutor by default; with the SingleThreadedExecutor
+    # (--executor single) the lockstep run must still equal the offline run exactly
+    warm_model()
+    hist = tmp_path / 'history.npz'
+    res = run_cli(['graph', SCENARIO, '--duration', '3', '--no-record', '--executor', 'single',
+                   '--out', str(tmp_path / 'run'), '--save-history', str(hist)], timeout=80)
+    assert res.returncode == 0, res.stdout + res.stderr
+    g = Graph(GraphOptions(scenario=SCENARIO, executor='single', out_dir=str(tmp_path / 'x')))
+    g.prepare()
+    for name in g.node_names:   # every node is told, the recorder too if there is one
+        assert 'executor:=single' in g.command(name), name
+    h = np.load(hist, allow_pickle=True)
+    assert_equals_offline({k: h[k] for k in h.files}, SCENARIO, 3.0)
+
+
 def test_the_node_command_lines(tmp_path):
     g = Graph(GraphOptions(scenario='stop_and_go', duration_s=3.0, namespace='/vehicle_2',
                            private_clock=True, out_dir=str(tmp_path), record=False))

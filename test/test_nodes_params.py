@@ -132,6 +132,7 @@ def _run(argv, timeout=60):
     ('plant', ['-p', 'mode:=fast'], 'mode'),
     ('cvt_controller', ['-p', 'dcv_on_voltage_v:=20.0'], 'dcv_on_voltage_v'),
     ('scenario_player', ['-p', 'scenario:=no_such_case'], 'scenario'),
+    ('tcc_controller', ['-p', 'executor:=fast'], 'executor'),
 ])
 def test_the_console_script_exits_2_with_one_line(script, args, word):
     out = _run([str(BIN / script), '--ros-args', *args])

@@ -11,13 +11,16 @@ the start of tick 0 to the end of the last tick, reported on /diagnostics;
 the runner's view, first to last applied inputs received, is printed too),
 with the same sample step. It prints both
 real-time factors (the medians of ``--repeat`` runs), their ratio and the
-targets: graph >= 10x real time and no worse than 3x slower than offline. Also the plant's own split of its wall time
-(waiting for commands, integrating, publishing).
+targets: graph >= 10x real time and no worse than 3x slower than offline. Also
+the plant's own split of its wall time (waiting for commands, integrating,
+publishing). ``--executor both`` runs the graph with each node executor
+(rclpy's EventsExecutor and the SingleThreadedExecutor) in the same
+invocation, so the two can be compared as ratios.
 
-The default cases are ``stop_and_go`` (runs to its end, 30 s) and the first
-15 s of ``traffic`` (the full traffic run stops on the CVT / forward-clutch
-chatter the model still has). Run: ``icepowertrain bench graph``.
+The default cases are ``stop_and_go`` (30 s) and the first 15 s of
+``traffic``; ``icepowertrain bench graph traffic`` runs the whole 150 s case.
 """
+from pathlib import Path
 import re
 import time
 
@@ -41,6 +44,10 @@ def add_arguments(ap):
     ap.add_argument('--repeat', type=int, default=3,
                     help='runs of each case (offline and graph alternately); the medians are '
                          'compared (default 3: a 2-core machine shared with other work is noisy)')
+    ap.add_argument('--executor', choices=('events', 'single', 'both'), default='events',
+                    help="the nodes' executor (default events: rclpy's EventsExecutor; "
+                         'single: SingleThreadedExecutor; both: one graph run of each per '
+                         'repeat)')
     ap.add_argument('--out', default=None, help='folder for the graph runs (default: a '
                                                  'temporary folder)')
 
@@ -52,12 +59,14 @@ def _parse(case, duration):
     return name, float(dur) if dur else None
 
 
-def run_case(scenario, duration_s, sample_dt, out_dir):
-    """Return a dict with the offline and graph figures of one case."""
+def run_case(scenario, duration_s, sample_dt, out_dir, executors=('events',)):
+    """Return a dict with the offline and graph figures of one case.
+
+    ``graph`` holds the run with ``executors[0]``; ``graphs`` one per executor.
+    """
     import numpy as np
 
     from icepowertrain_ros.control.scenario import load_scenario
-    from icepowertrain_ros.graph import Graph, GraphOptions
     from icepowertrain_ros.model import layout as L
     from icepowertrain_ros.model.simulate import PlantModel
     from icepowertrain_ros.runner.offline import run_offline
@@ -71,9 +80,18 @@ def run_case(scenario, duration_s, sample_dt, out_dir):
     off_sim = rec.end_time
     off = {'sim_s': off_sim, 'wall_s': rec.wall_time_s, 'rtf': off_sim / rec.wall_time_s,
            'status': rec.status, 'error': rec.error}
+    graphs = {ex: _graph_run(scenario, duration, sample_dt, Path(out_dir) / ex, ex)
+              for ex in executors}
+    return {'scenario': scenario, 'duration_s': duration, 'offline': off,
+            'graph': graphs[executors[0]], 'graphs': graphs}
+
+
+def _graph_run(scenario, duration, sample_dt, out_dir, executor):
+    from icepowertrain_ros.graph import Graph, GraphOptions
+
     g = Graph(GraphOptions(scenario=scenario, duration_s=duration, record=False,
                            sample_dt_s=sample_dt, out_dir=str(out_dir),
-                           max_wall_s=max(120.0, 5 * duration)))
+                           max_wall_s=max(120.0, 5 * duration), executor=executor))
     t0 = time.monotonic()
     res = g.run()
     total = time.monotonic() - t0
@@ -89,7 +107,7 @@ def run_case(scenario, duration_s, sample_dt, out_dir):
     gr = {'sim_s': res.sim_time_s, 'wall_s': res.sim_time_s / rtf if rtf else 0.0, 'rtf': rtf,
           'monitor_rtf': res.real_time_factor, 'status': res.status, 'message': res.message,
           'total_wall_s': total, 'split': split, 'ticks': res.ticks}
-    return {'scenario': scenario, 'duration_s': duration, 'offline': off, 'graph': gr}
+    return gr
 
 
 def _median(values):
@@ -109,29 +127,32 @@ def report(args):
         base = Path(args.out) if args.out else Path(tmp)
         for i, case in enumerate(args.cases):
             scenario, duration = _parse(case, args.duration)
-            runs = [run_case(scenario, duration, args.sample_dt, base / f'{i}-{scenario}-{j}')
-                    for j in range(repeat)]
+            executors = ('events', 'single') if args.executor == 'both' else (args.executor,)
+            runs = [run_case(scenario, duration, args.sample_dt, base / f'{i}-{scenario}-{j}',
+                             executors) for j in range(repeat)]
             r = runs[-1]
             off_rtf = _median([x['offline']['rtf'] for x in runs])
-            gr_rtf = _median([x['graph']['rtf'] for x in runs])
-            complete = all(x['graph']['status'] == 'complete' for x in runs)
-            ratio = off_rtf / gr_rtf if gr_rtf > 0 else float('inf')
-            met = gr_rtf >= TARGET_RTF and ratio <= TARGET_RATIO and complete
-            ok &= met
             print(f'{scenario}, {r["duration_s"]:g} s simulated, samples every '
                   f'{args.sample_dt:g} s, {repeat} run(s) each (median, then each run):')
             each = ', '.join(f'{x["offline"]["rtf"]:.1f}' for x in runs)
             off = r['offline']
             print(f'  offline runner: {off_rtf:.1f}x real time ({each}); {off["status"]}'
                   + (f' - {off["error"]}' if off['error'] else ''))
-            each = ', '.join(f'{x["graph"]["rtf"]:.1f}' for x in runs)
-            gr = r['graph']
-            print(f'  lockstep graph: {gr_rtf:.1f}x real time ({each}); {gr["ticks"]} ticks; '
-                  f'{gr["status"]}; {gr["total_wall_s"]:.1f} s wall per run with start-up and '
-                  'stop' + (f' - {gr["message"]}' if gr['message'] else ''))
-            if gr['split']:
-                print(f'    last run, {gr["split"]}')
-            print(f'  graph / offline: {ratio:.2f}x slower; targets: graph >= {TARGET_RTF:g}x '
-                  f'real time, <= {TARGET_RATIO:g}x slower than offline: '
-                  + ('met' if met else 'NOT met'))
+            for ex in executors:
+                gr_rtf = _median([x['graphs'][ex]['rtf'] for x in runs])
+                complete = all(x['graphs'][ex]['status'] == 'complete' for x in runs)
+                ratio = off_rtf / gr_rtf if gr_rtf > 0 else float('inf')
+                met = gr_rtf >= TARGET_RTF and ratio <= TARGET_RATIO and complete
+                ok &= met
+                each = ', '.join(f'{x["graphs"][ex]["rtf"]:.1f}' for x in runs)
+                gr = r['graphs'][ex]
+                print(f'  lockstep graph ({ex} executor): {gr_rtf:.1f}x real time ({each}); '
+                      f'{gr["ticks"]} ticks; {gr["status"]}; {gr["total_wall_s"]:.1f} s wall '
+                      'per run with start-up and stop'
+                      + (f' - {gr["message"]}' if gr['message'] else ''))
+                if gr['split']:
+                    print(f'    last run, {gr["split"]}')
+                print(f'  graph / offline: {ratio:.2f}x slower; targets: graph >= '
+                      f'{TARGET_RTF:g}x real time, <= {TARGET_RATIO:g}x slower than offline: '
+                      + ('met' if met else 'NOT met'))
     return 0 if ok else 1

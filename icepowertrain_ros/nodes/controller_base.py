@@ -105,7 +105,7 @@ class TickControllerNode(Node):
             raise StartupError(' '.join(str(exc).split())) from None
         cls = type(getattr(defaults, self.PARAMS_ATTR))
         specs = controller_param_specs(cls, getattr(defaults, self.PARAMS_ATTR))
-        values = C.declare_parameters(self, specs + list(self.EXTRA_PARAMS))
+        values = C.declare_parameters(self, specs + list(self.EXTRA_PARAMS) + [C.EXECUTOR_PARAM])
         own = {s.name: values[s.name] for s in specs}
         for s in specs:   # the dataclass wants tuples for the ratio lists
             if isinstance(own[s.name], list):

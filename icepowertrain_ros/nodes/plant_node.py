@@ -119,6 +119,7 @@ PLANT_PARAMS = (
     ParamSpec('publish_tick_state', True, 'also publish each tick-start state on '
               'plant/tick_state, re-sent while lockstep waits (the graph remaps the controllers\' '
               'plant/state to it); false: re-send on plant/state'),
+    C.EXECUTOR_PARAM,
 )
 
 

@@ -37,6 +37,7 @@ PLAYER_PARAMS = (
     ParamSpec('lookahead_ticks', 1, 'also publish the next tick(s) on each /clock, so that the '
               'driver inputs are there before the tick starts (0: strictly on /clock)',
               lo=0, hi=10),
+    C.EXECUTOR_PARAM,
 )
 
 
