@@ -256,6 +256,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
     while t < t1:
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         rejected = False
+        newton_failed = False
         accepted = False
         n_iter = 0
         rate = 0.0
@@ -387,6 +388,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
                         return ST_EVENT, t_ev, y_ev, ev, h_abs, ns
                 h_abs *= 0.5
                 lu_valid = False
+                newton_failed = True
                 continue
             y_new = y + z[2]
             # Embedded error estimate (Hairer & Wanner IV.8 (8.19)-(8.20)).
@@ -427,6 +429,9 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
             mult = h_abs / h_abs_old * (err_old / err) ** 0.25
         factor = min(1.0, mult) * (err ** -0.25 if err > 0.0 else 10.0)
         factor = min(MAX_FACTOR, safety * factor)
+        if newton_failed:
+            # Hairer's RADAU5: no growth right after a step that Newton could not do
+            factor = min(1.0, factor)
         if not recompute_jac and factor < 1.2:
             factor = 1.0
         else:
