@@ -135,14 +135,20 @@ def test_traffic_cvt_steps_up_through_its_five_ratios_and_back_down(traffic):
     v = arr(traffic, 'vehicle_speed_m_s')
     congested = (t > 128.0) & (t < 136.0)
     assert 1.0 < v[congested].min() and v[congested].max() < 6.0   # ~4-20 km/h
-    # On the way down the ratio passes 4th, 3rd and 2nd in that order and is below
-    # 2nd by 140 s (measured 0.59; with a 0.5 MPa secondary lower bound the
-    # cylinders cycled rail to rail and it was still 1.04).
+    # On the way down the ratio passes 4th, 3rd and 2nd in that order and settles
+    # back on 1st before the driver's throttle raises r_d again (measured: 141.8 s;
+    # with a 0.5 MPa secondary lower bound the cylinders cycled rail to rail and the
+    # ratio was still 1.04 at 140 s, and without the downshift ceiling exemption it
+    # stuck at 0.58).
     after = t > 115.0
     crossed = [t[after][np.nonzero(r[after] < target)[0][0]] for target in RATIOS[3:0:-1]
                if (r[after] < target).any()]
     assert len(crossed) == 3 and crossed == sorted(crossed)
-    assert r[np.searchsorted(t, 140.0)] < RATIOS[1]
+    k_up = k_low + int(np.nonzero(d[k_low:] > RATIOS[0])[0][0])   # r_d leaves 1st again
+    back = [s for s in _settled_spans(t, r, RATIOS[0]) if s > 115.0]
+    assert back and back[0] < tt[k_up]
+    # and the belt holds throughout (slip <= 1 % once the car has pulled away)
+    assert np.abs(arr(traffic, 'cvt_slip')[t > 6.0]).max() < 0.01
 
 
 def test_traffic_engine_speed_dips_at_every_upshift(traffic):

@@ -407,3 +407,30 @@ def test_ratio_terms_are_inhibited_while_the_primary_pulley_stands_still(params)
     printed = active_controller(dataclasses.replace(params, shift_min_primary_speed_rad_s=0.0))
     out = printed.step(2.6, make_obs(carrier_speed_rad_s=0.0, **high), GearMode.DRIVE)
     assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 0.0)
+
+
+def test_the_secondary_pressure_ceiling_is_lifted_only_while_downshifting(params):
+    # r_d = 0.4352 (the car slowed, throttle eased) with the CVT still at 1.3 and the
+    # secondary just filled to line pressure, above its 3.1 MPa ceiling.
+    high = dict(cvt_geometric_ratio=1.3, primary_radius_m=70.0 * MM,
+                secondary_radius_m=53.8 * MM, vehicle_speed_m_s=0.0,
+                secondary_cylinder_pressure_pa=5.5 * MPA)
+    c = active_controller(params)
+    out = c.step(2.6, make_obs(**high), GearMode.DRIVE)
+    assert c.desired_ratio == 0.4352
+    # downshift: release the primary (40a), keep the secondary's fill (no release)
+    assert dataclasses.astuple(out) == (10.0, 0.0, 0.0, 0.0)
+    # the printed rule (42a) releases the secondary at its ceiling
+    printed = active_controller(dataclasses.replace(
+        params, downshift_secondary_ceiling_exemption=False))
+    out = printed.step(2.6, make_obs(**high), GearMode.DRIVE)
+    assert dataclasses.astuple(out) == (10.0, 0.0, 10.0, 0.0)
+    # arrived (no ratio term): the ceiling applies again
+    out = c.step(2.7, make_obs(cvt_geometric_ratio=0.4352, vehicle_speed_m_s=0.0,
+                               secondary_cylinder_pressure_pa=5.5 * MPA), GearMode.DRIVE)
+    assert dataclasses.astuple(out)[2:] == (10.0, 0.0)
+    # an upshift keeps it too (the sealed secondary must yield to the primary)
+    up = active_controller(params)
+    out = up.step(2.6, make_obs(throttle_angle_rad=deg(40.0), vehicle_speed_m_s=40.0 / 3.6,
+                                secondary_cylinder_pressure_pa=5.5 * MPA), GearMode.DRIVE)
+    assert up.desired_ratio > 0.4352 and dataclasses.astuple(out) == (0.0, 10.0, 10.0, 0.0)

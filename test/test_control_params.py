@@ -48,7 +48,8 @@ def test_file_is_in_ros2_parameter_form(raw):
 UNIT_SUFFIXES = ('_s', '_v', '_m', '_pa', '_rad')
 UNITLESS = {'shift_ratios', 'non_drive_ratio', 'arrival_band_lower', 'arrival_band_upper',
             'rearm_band_lower', 'rearm_band_upper', 'lock_ratio_threshold',
-            'low_ratio_end_stop_exemption', 'allow_relock_after_unlock'}
+            'low_ratio_end_stop_exemption', 'allow_relock_after_unlock',
+            'downshift_secondary_ceiling_exemption'}
 
 
 def test_every_key_ends_in_its_unit_or_is_a_ratio_or_switch(raw):

@@ -64,6 +64,17 @@ Readings of the paper (see also ``control/README.md``)
   or creeps. Below that primary speed the ratio terms of (40) are therefore
   not applied (the shift direction is forgotten); the pressure and radius
   bounds of (40)-(42) still act. 0 rad/s gives the printed rule.
+* Secondary pressure ceiling while downshifting (assumed,
+  ``downshift_secondary_ceiling_exemption``): the upper pressure bound of
+  (42a) is there so that a sealed secondary, compressed by an upshift, does
+  not hold the primary off the top ratio. In a downshift the secondary sheave
+  closes: its cylinder grows, so its pressure can only reach the line
+  pressure it is filled from, and releasing it at the bound only undoes the
+  (42b) fill the downshift lives on (measured on the traffic case: a
+  period-0.2 s fill/release cycle of both cylinders at r_g ~ 0.58 with r_d =
+  0.4352, 2.8 % belt slip). While the ratio terms command a downshift, the
+  secondary's upper pressure bound is therefore not applied (its radius
+  bounds and lower pressure bound still are). False gives the printed rule.
 """
 import dataclasses
 import enum
@@ -358,10 +369,13 @@ class CvtController:
             obs.primary_radius_m, p_lb, p.primary_radius_upper_bound_m,
             p.primary_pressure_lower_bound_pa, p.primary_pressure_upper_bound_pa,
             p.arrival_band_lower, p.arrival_band_upper, ratio_terms_override=terms)
+        downshift = terms[0]   # the release ratio term of (40a) is on
+        s_ceiling = (math.inf if p.downshift_secondary_ceiling_exemption and downshift
+                     else p.secondary_pressure_upper_bound_pa)
         sl, sr = secondary_dcv_rule(
             obs.secondary_cylinder_pressure_pa, obs.secondary_radius_m,
             p.secondary_radius_lower_bound_m, s_ub,
-            p.secondary_pressure_lower_bound_pa, p.secondary_pressure_upper_bound_pa)
+            p.secondary_pressure_lower_bound_pa, s_ceiling)
         on = p.dcv_on_voltage_v
         return DcvVoltages(on if pl else off, on if pr else off,
                            on if sl else off, on if sr else off)

@@ -162,6 +162,7 @@ class CvtParams(_NodeParams):
     secondary_pressure_upper_bound_pa: float = _float(**_PRESSURE)
     low_ratio_end_stop_exemption: bool = _bool()
     shift_min_primary_speed_rad_s: float = _float(lo=0.0, hi=1000.0)
+    downshift_secondary_ceiling_exemption: bool = _bool()
 
     def _check_consistency(self, where):
         self._require_below(where, 'dcv_off_voltage_v', 'dcv_on_voltage_v')
