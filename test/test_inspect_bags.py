@@ -193,7 +193,7 @@ def test_cvt_steps_label_the_ratios_the_cvt_settles_on_or_is_asked_for():
     from icepowertrain_ros.model import layout as L
     from icepowertrain_ros.runner.record import RunRecord
 
-    # a bag (no desired ratio): the times the geometric ratio settled, 0.3 s in the band
+    # a bag (no desired ratio): the times the geometric ratio settled, 1 s in the band
     rec = RunRecord.empty('x', 0.1, 0.01, n_samples=1001, n_ticks=100)
     rec.t = np.round(0.01 * np.arange(1001), 9)
     path = np.interp(rec.t, [0.0, 2.0, 3.0, 5.0, 6.0, 8.0, 8.2, 10.0],

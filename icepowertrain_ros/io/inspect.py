@@ -36,7 +36,9 @@ PACKAGE_PREFIX = 'icepowertrain_msgs/'
 CVT_RATIOS = (0.4352, 0.67, 0.93, 1.215, 1.6639)
 """The five ratios of the rule-based CVT controller (eq. 39), 1st..5th."""
 CVT_RATIO_TOLERANCE = 0.01     # relative band of a settled ratio
-CVT_SETTLE_S = 0.3             # time inside the band before the ratio counts as settled
+# time inside the 1 % band before the ratio counts as settled: 1 s, as the case-study
+# tests judge it; a downshift passes a step's band in ~0.3-0.4 s without settling
+CVT_SETTLE_S = 1.0
 STOP_SPEED_M_S = 0.05          # |v| below this: the car is at rest
 _MCAP_MAGIC = b'\x89MCAP0\r\n'
 _ORDINAL = ('1st', '2nd', '3rd', '4th', '5th')
@@ -431,7 +433,7 @@ def run_events(record, stop_speed_m_s=STOP_SPEED_M_S):
     * ``cvt``: a step of the desired ratio when the record has it (offline
       runs), else the geometric ratio settling within 1 % of one of the five
       ratios 0.4352 / 0.67 / 0.93 / 1.215 / 1.6639 (other than the last one it
-      settled at) and staying there 0.3 s; the time is when it entered the band;
+      settled at) and staying there 1 s; the time is when it entered the band;
     * ``vehicle``: the car stops or starts, |v| crossing 0.05 m/s
       (interpolated between samples);
     * ``status``: the run ended with an error (solver, input) or the bag is
