@@ -41,15 +41,15 @@ EXIT_STARTUP_ERROR = 2
 EXIT_LOCKSTEP_TIMEOUT = 3
 
 PARENT_PID_ENV = 'ICEPT_GRAPH_PARENT_PID'
+"""Set by the graph runner: a node exits when that process is gone (no orphans)."""
 
 # The executor a node process spins (run_node; the recorder's main() alike).
 # 'events' is rclpy's C++ EventsExecutor (rclpy.experimental, in Jazzy's rclpy
 # 7.1): through the lockstep graph it cut the plant's wait for the commands by
-# ~35 % against the SingleThreadedExecutor (icepowertrain bench graph
-# --executor), since a controller spends most of its per-tick CPU in the Python
-# executor's wait-set handling, not in its own step.
+# 30-40 % against the SingleThreadedExecutor (icepowertrain bench graph
+# --executor both), since a controller spends most of its per-tick CPU in the
+# Python executor's wait-set handling, not in its own step.
 EXECUTORS = ('events', 'single')
-"""Set by the graph runner: a node exits when that process is gone (no orphans)."""
 
 
 def _qos(depth):
