@@ -276,3 +276,37 @@ def test_tyre_slip_branch_changes_are_located_events(model):
             checked += 1
     assert checked >= 3
     assert {sw for _t, sw in events} == {'tyre_slip_sign', 'tyre_slip_floor'}
+
+
+def test_the_quasi_static_valve_chamber_matches_the_dynamic_one_at_less_cost(model):
+    # dcv.quasi_static_valve_chamber (default 1) takes (34b) at its ~0.1 us limit.
+    # Against the pressure state (0), over an upshift pulse of the scripted drive
+    # (both DCVs switching at 30 s and 34 s), the variator and the cylinders must
+    # follow the same course, the published valve pressure must be the root the
+    # dynamics used, and the integration must be cheaper.
+    dynamic = PlantModel.from_config(overrides={'dcv.quasi_static_valve_chamber': 0.0})
+    assert model.groups['dcv'].quasi_static_valve_chamber == 1.0
+    start, _ = run(model, drive_inputs, 28.0)
+
+    def course(m):
+        st, rows, n_rhs = start.copy(), [], 0
+        st.jac = st.jac_modes = None
+        while st.t < 36.0 - 1e-9:
+            st, info = m.advance(st, drive_inputs(st.t), 0.1)
+            n_rhs += info.n_rhs
+            rows.append(st.x.copy())
+        return np.array(rows), n_rhs
+    qs, n_qs = course(model)
+    dyn, n_dyn = course(dynamic)
+    assert abs(qs[-1, L.R_G] - qs[0, L.R_G]) > 0.05          # the ratio moved
+    # measured: 2e-6 in ratio, <1 kPa in the pressures, 0.66x the evaluations
+    assert np.max(np.abs(qs[:, L.R_G] - dyn[:, L.R_G])) < 1e-4
+    for i in (L.P_CYL_P, L.P_CYL_S):
+        assert np.max(np.abs(qs[:, i] - dyn[:, i])) < 5e3      # Pa, of 1-6 MPa
+    for i in (L.PV_DCVP, L.PV_DCVS):
+        # at the tick ends the dynamic chamber has long settled on the same pressure
+        assert np.max(np.abs(qs[:, i] - dyn[:, i])) < 5e3
+    x = qs[-1].copy()
+    PL.project_valve_pressures(x, model.P)
+    assert np.array_equal(x, qs[-1])                           # published = used
+    assert n_qs < 0.8 * n_dyn

@@ -76,3 +76,7 @@ dcv:
     value: 3.0e-7
     unit: m^2
     source: "assumed, because the paper drives the DCVs with 10 V / 0 V only, at 10 Hz: the line restrictor (0.6 mm diameter) limits a fully open DCV to ~1-2 L/min at 1-5 MPa, so that one 0.1 s interval moves the ratio by ~0.01 (less than the controller's 1 % arrival band, eq. 38-42); the port itself (eq. 32, 25 mm^2) would pass ~100 L/min and move the ratio by ~0.1 per interval, which the rule-based controller cannot land"
+  quasi_static_valve_chamber:
+    value: 1.0
+    unit: '-'
+    source: "assumed, because the valve chamber's time constant is ~0.1 us (B/V over ~0.3 cm^3, open through up to 25 mm^2), far below anything the controllers or the cylinders see: 1 takes (34b) at its quasi-static limit (zero net inflow, icepowertrain_ros/model/dcv.py), 0 keeps its pressure state. Measured on the traffic case: 1 needs 0.70M derivative evaluations and 9.5k Jacobians for 150 s against 1.06M and 20.9k, because with the state the integrator followed a 3.7 MPa collapse within ~20 us every time a spool opened a port"

@@ -47,7 +47,14 @@ continuous; tests check both):
 Dynamics decisions:
 
 - Chambers: the valve chamber (34b) and the two spring chambers (34c, d) have
-  pressure states with capacitance B_hyd/V (paper text after (34)). The port
+  pressure states with capacitance B_hyd/V (paper text after (34)). By default
+  (``quasi_static_valve_chamber`` = 1) the valve chamber is taken at its
+  quasi-static limit: its time constant is ~0.1 us, and resolving it made the
+  integrator follow a 3.7 MPa collapse within ~20 us each time the spool
+  opens a port (measured: 1/3 of all derivative evaluations of the traffic
+  case). Its pressure is then the root of zero net inflow
+  (:func:`dcv_valve_pressure_qs`), the state is held (zero derivative) and
+  overwritten with that root in every published state. The port
   volume (34a) is lumped into the valve chamber: it is joined to it through a
   full port area in every mode that matters, and as its own node it would add
   a time constant below a microsecond.
@@ -144,6 +151,9 @@ class DcvParams(ParamGroup):
         'm^2', lo=1e-16, hi=1e-8, doc='A_floor: area added to every metering path (> 0)')
     cylinder_line_area: float = param(
         'm^2', lo=1e-9, hi=1e-3, doc='A_line: restrictor of the line from the DCV to its cylinder')
+    quasi_static_valve_chamber: float = param(
+        '-', lo=0.0, hi=1.0, doc='1: valve-chamber pressure (34b) at its quasi-static limit '
+        '(dcv_valve_pressure_qs, state held and projected); 0: the pressure state of (34b)')
 
     def __post_init__(self):
         sec = self.SECTION

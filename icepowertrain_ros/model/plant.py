@@ -37,7 +37,7 @@ from .brake import brake_derivatives, brake_torque_capacity
 from .clutch import pack_force, piston_derivatives, slip_torque, static_capacity
 from .cvt import (belt_slip, belt_torques, clamping_forces, equilibrium_force_ratio,
                   radii_from_ratio, ratio_rate, sheave_position, traction_coefficient)
-from .dcv import dcv_derivatives, dcv_mode
+from .dcv import dcv_derivatives, dcv_mode, dcv_valve_pressure_qs
 from .engine import engine_torques, manifold_pressure_derivative
 from .hydraulics import cavitation_limited_rate, orifice_flow_hyd, supply_derivatives
 from .jit import njit
@@ -221,14 +221,19 @@ def evaluate(x, u, modes, P, consts, dx, y, lam):
             p_cyl = p_cyl_s
             ul = u[L.U_DCVS_L]
             ur = u[L.U_DCVS_R]
+        quasi_static = dcv.quasi_static_valve_chamber > 0.5
+        p_valve = x[base + 4]
+        if quasi_static:   # (34b) at its limit, dP/dt -> 0 (see dcv.py)
+            p_valve = dcv_valve_pressure_qs(dcv, hyd, x[base], x[base + 5], x[base + 6],
+                                            x[L.P_PUMP], p_cyl)
         (ds_, dv_, dil, dir_, dpv, dpl, dpr, q_cyl, q_sup) = dcv_derivatives(
-            dcv, hyd, dsol, x[base], x[base + 1], x[base + 2], x[base + 3], x[base + 4],
+            dcv, hyd, dsol, x[base], x[base + 1], x[base + 2], x[base + 3], p_valve,
             x[base + 5], x[base + 6], x[L.P_PUMP], p_cyl, ul, ur)
         dx[base] = ds_
         dx[base + 1] = dv_
         dx[base + 2] = dil
         dx[base + 3] = dir_
-        dx[base + 4] = dpv
+        dx[base + 4] = 0.0 if quasi_static else dpv
         dx[base + 5] = dpl
         dx[base + 6] = dpr
         q_pump_drawn += q_sup
@@ -484,3 +489,21 @@ def switching(x, u, modes, P, consts, bounds, g):
     k = N_LOCKABLE + 2 * N_DCV_BOUNDS
     g[k] = vw - v
     g[k + 1] = max(v, vw) - P[K_TYRE].slip_speed_floor
+
+
+@njit
+def project_valve_pressures(x, P):
+    """Write the quasi-static valve-chamber pressures into x (in place) when they are used.
+
+    With ``dcv.quasi_static_valve_chamber`` the p_valve states are held; this
+    gives them the value the dynamics used, so that a published state says it.
+    """
+    dcv = P[K_DCV]
+    if dcv.quasi_static_valve_chamber <= 0.5:
+        return
+    hyd = P[K_HYD]
+    for k in range(2):
+        base = L.S_DCVP if k == 0 else L.S_DCVS
+        p_cyl = x[L.P_CYL_P] if k == 0 else x[L.P_CYL_S]
+        x[base + 4] = dcv_valve_pressure_qs(dcv, hyd, x[base], x[base + 5], x[base + 6],
+                                            x[L.P_PUMP], p_cyl)

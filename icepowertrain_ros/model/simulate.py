@@ -246,6 +246,7 @@ class PlantModel:
         u = np.zeros(L.N_INPUTS)
         state = SimState(0.0, x, modes)
         self.resolve_modes(state, u)
+        PL.project_valve_pressures(state.x, self.P)
         return state
 
     def initial_state_raw(self):
@@ -398,7 +399,9 @@ class PlantModel:
             jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))
-                info.samples_x.append(samples[n_done + j].copy())
+                xs = samples[n_done + j].copy()
+                PL.project_valve_pressures(xs, self.P)   # held states: publish their value
+                info.samples_x.append(xs)
                 info.samples_modes.append(st.modes.copy())
             n_done += ns
             if status < 0:
@@ -419,6 +422,7 @@ class PlantModel:
                 jac_ok[0] = 0
         if abs(st.t - t_end) < 1e-9:
             st.t = t_end
+        PL.project_valve_pressures(st.x, self.P)
         st.h = float(h)
         if jac_ok[0] == 1:
             st.jac, st.jac_modes = jac, st.modes.copy()
