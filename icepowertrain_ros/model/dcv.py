@@ -113,7 +113,8 @@ State order: (s, v, i_l, i_r, p_valve, p_spr_l, p_spr_r).
 # Numerical regularisations (documented, not physical parameters)
 SPRING_VOLUME_SMOOTHING = 1e-6   # [m] width of the smoothed max(0, .) in (34c, d)
 END_STOP_DAMPING_RAMP = 1e-5     # [m] penetration over which the stop damping ramps in
-_QS_TOL = 1e-3                   # [Pa] tolerance of the quasi-static valve pressure
+_QS_RTOL = 1e-12                 # relative tolerance of the quasi-static valve pressure
+#                                  (far below the finite-difference Jacobian's 1.5e-8 steps)
 
 
 @register_group
@@ -501,7 +502,7 @@ def dcv_valve_pressure_qs(d, h, s, p_spr_l, p_spr_r, p_supply, p_cyl):
     ~0.1 us (B/V over a ~0.3 cm^3 chamber open through ~25 mm^2), far below
     anything the controllers see. The net inflow is strictly decreasing in
     p_valve, so the root is unique and bracketed by the surrounding pressures;
-    safeguarded Newton (bisection fallback), to 1e-3 Pa. Pass the result as
+    safeguarded Newton (bisection fallback), to 1e-12 relative. Pass the result as
     p_valve to :func:`dcv_derivatives` and ignore its dp_valve.
     """
     cd = h.discharge_coefficient
@@ -516,7 +517,13 @@ def dcv_valve_pressure_qs(d, h, s, p_spr_l, p_spr_r, p_supply, p_cyl):
     a_lk = leakage_area(d)
     lo = min(min(min(pt, p_cyl), min(p_supply, p_spr_l)), p_spr_r)
     hi = max(max(max(pt, p_cyl), max(p_supply, p_spr_l)), p_spr_r)
-    p = min(max(p_cyl, lo), hi)
+    # Start from the exact root for turbulent branches meeting at one node with one
+    # flow direction, sum A_k^2 p_k / sum A_k^2 (exact for two branches): Newton then
+    # needs a few steps (measured median 4 on the traffic case, from p_cyl 14).
+    w_p, w_t, w_c, w_l = a_p * a_p, a_t * a_t, a_c * a_c, a_lk * a_lk
+    p = (w_p * p_supply + w_t * pt + w_c * p_cyl + w_l * (p_spr_l + p_spr_r)) \
+        / (w_p + w_t + w_c + 2.0 * w_l)
+    p = min(max(p, lo), hi)
     for _ in range(100):
         g, dg = _valve_net_inflow(cd, rho, ptr, pt, a_p, a_t, a_c, a_lk, p, p_spr_l,
                                   p_spr_r, p_supply, p_cyl)
@@ -525,10 +532,13 @@ def dcv_valve_pressure_qs(d, h, s, p_spr_l, p_spr_r, p_supply, p_cyl):
         else:
             hi = p
         step = -g / dg
+        tol = _QS_RTOL * max(abs(p), 1e5)
+        if abs(step) < tol:   # converged (before the bracket test: a step below the
+            return p + step   # resolution of p would otherwise look like leaving it)
         p_new = p + step
         if p_new <= lo or p_new >= hi:
             p_new = 0.5 * (lo + hi)
-        if abs(p_new - p) < _QS_TOL or hi - lo < _QS_TOL:
+        if hi - lo < tol:
             return p_new
         p = p_new
     return p
