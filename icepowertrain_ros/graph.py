@@ -72,7 +72,7 @@ def params_for_any_namespace(src, dst):
 
     data = read_params_file(src)
     out = {}
-    for key, block in (data or {}).items():
+    for key, block in data.items():
         k = str(key)
         out[k if k.startswith('/') else f'/**/{k}'] = block
     Path(dst).write_text(f'# generated from {src} (keys match any namespace)\n'

@@ -222,10 +222,8 @@ def evaluate(x, u, modes, P, consts, dx, y, lam):
             ul = u[L.U_DCVS_L]
             ur = u[L.U_DCVS_R]
         quasi_static = dcv.quasi_static_valve_chamber > 0.5
-        p_valve = x[base + 4]
-        if quasi_static:   # (34b) at its limit, dP/dt -> 0 (see dcv.py)
-            p_valve = dcv_valve_pressure_qs(dcv, hyd, x[base], x[base + 5], x[base + 6],
-                                            x[L.P_PUMP], p_cyl)
+        p_valve = _valve_chamber_pressure(dcv, hyd, x, base, p_cyl) if quasi_static \
+            else x[base + 4]
         (ds_, dv_, dil, dir_, dpv, dpl, dpr, q_cyl, q_sup) = dcv_derivatives(
             dcv, hyd, dsol, x[base], x[base + 1], x[base + 2], x[base + 3], p_valve,
             x[base + 5], x[base + 6], x[L.P_PUMP], p_cyl, ul, ur)
@@ -492,6 +490,13 @@ def switching(x, u, modes, P, consts, bounds, g):
 
 
 @njit
+def _valve_chamber_pressure(dcv, hyd, x, base, p_cyl):
+    """(34b) at its limit, dP/dt -> 0: the quasi-static valve pressure of the DCV at ``base``."""
+    return dcv_valve_pressure_qs(dcv, hyd, x[base], x[base + 5], x[base + 6], x[L.P_PUMP],
+                                 p_cyl)
+
+
+@njit
 def project_valve_pressures(x, P):
     """Write the quasi-static valve-chamber pressures into x (in place) when they are used.
 
@@ -504,6 +509,5 @@ def project_valve_pressures(x, P):
     hyd = P[K_HYD]
     for k in range(2):
         base = L.S_DCVP if k == 0 else L.S_DCVS
-        p_cyl = x[L.P_CYL_P] if k == 0 else x[L.P_CYL_S]
-        x[base + 4] = dcv_valve_pressure_qs(dcv, hyd, x[base], x[base + 5], x[base + 6],
-                                            x[L.P_PUMP], p_cyl)
+        x[base + 4] = _valve_chamber_pressure(dcv, hyd, x, base,
+                                              x[L.P_CYL_P] if k == 0 else x[L.P_CYL_S])

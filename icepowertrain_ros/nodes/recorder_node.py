@@ -81,6 +81,8 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from icepowertrain_ros.nodes.common import EXECUTORS, make_executor
+
 __all__ = ['RecorderNode', 'main', 'select_topic', 'default_output_path']
 
 _DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
@@ -183,7 +185,7 @@ class RecorderNode(Node):
             raise ValueError(f"recorder: compression must be 'none' or 'zstd', got "
                              f'{compression!r}')
         self.executor_kind = str(get('executor').value).strip().lower()
-        if self.executor_kind not in ('events', 'single'):
+        if self.executor_kind not in EXECUTORS:
             raise ValueError(f"recorder: executor must be 'events' or 'single', got "
                              f'{self.executor_kind!r}')
         self.use_sim_time = bool(get('use_sim_time').value)
@@ -437,18 +439,6 @@ class RecorderNode(Node):
         return super().destroy_node()
 
 
-def _executor(kind='events'):
-    """rclpy's EventsExecutor when asked for and there is one (~10x less overhead per message)."""
-    if kind == 'events':
-        try:
-            from rclpy.experimental import EventsExecutor
-            return EventsExecutor()
-        except ImportError:
-            pass
-    from rclpy.executors import SingleThreadedExecutor
-    return SingleThreadedExecutor()
-
-
 def main(args=None):
     """Run the recorder until SIGINT / SIGTERM; the bag is closed in every case."""
     rclpy.init(args=args)
@@ -456,7 +446,7 @@ def main(args=None):
     code = 0
     try:
         node = RecorderNode()
-        executor = _executor(node.executor_kind)
+        executor = make_executor(node.executor_kind)
         executor.add_node(node)
         # spin_once in a loop, not spin(): rclpy 7.1.6's EventsExecutor.spin() busy-waits
         # (100 % CPU) and does not return when SIGINT shuts the context down (checked)
