@@ -184,6 +184,30 @@ def test_advance_is_a_pure_function_of_its_arguments(model):
     assert np.array_equal(c.x, d.x) and np.array_equal(a.jac, jac_before)
 
 
+def test_advance_takes_any_array_layout_and_dtype_its_callers_hand_it(model):
+    # advance() calls numba's compiled entry points, which read their arrays as
+    # contiguous float64 / int64 without checking (jit.bind): a strided view or
+    # a bool/int32 array must be converted at the boundary, not read as garbage.
+    st, _ = model.advance(model.initial_state(), drive_inputs(5.0), 0.1)
+    u = drive_inputs(5.2)
+    ref, ref_info = model.advance(st, u, 0.1, sample_dt=0.01)
+    table = np.zeros((L.N_INPUTS, 3))
+    table[:, 1] = u                          # a column: a strided view
+    odd = st.copy()
+    odd.x = np.stack([st.x, st.x], axis=1)[:, 0]   # a strided view
+    odd.modes = st.modes.astype(np.int32)
+    odd.jac = np.asfortranarray(st.jac)
+    assert not table[:, 1].flags.c_contiguous and not odd.x.flags.c_contiguous
+    got, info = model.advance(odd, table[:, 1], 0.1, sample_dt=0.01)
+    assert np.array_equal(got.x, ref.x) and np.array_equal(got.modes, ref.modes)
+    assert info.n_rhs == ref_info.n_rhs
+    assert all(np.array_equal(a, b) for a, b in zip(info.samples_x, ref_info.samples_x))
+    y_ref = model.outputs(ref.x, u, ref.modes)
+    y = model.outputs(got.x[::-1][::-1], table[:, 1], got.modes.astype(bool))
+    assert np.array_equal(y, y_ref)
+    assert np.array_equal(y_ref, PL.outputs(ref.x, u, ref.modes, model.P, model.consts))
+
+
 def test_the_carried_jacobian_changes_cost_not_the_solution(model):
     # A Jacobian carried over from earlier intervals is stale; it may only slow
     # Newton down (the integrator refreshes it), never change the solution

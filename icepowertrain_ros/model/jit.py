@@ -54,3 +54,24 @@ def njit(fn=None, **kwargs):
     if fn is not None:
         return wrap(fn)
     return wrap
+
+
+def bind(dispatcher, *example_args):
+    """The compiled entry point of ``dispatcher`` for the types of ``example_args``.
+
+    numba's dispatcher types every argument on every call. For the model's
+    parameters (a tuple of 15 namedtuples, ~275 floats) that look-up costs
+    ~40 us, more than many of the calls themselves (measured: the valve
+    pressure projection 40 us through the dispatcher, 4 us through its entry
+    point). The entry point unboxes the arguments without it, and without
+    checking them either: it accepts an int64 array or a strided view where
+    it was compiled for a contiguous float64 array, and reads garbage. Pass
+    only arguments of exactly the example types (:class:`PlantModel` makes
+    its arrays so at its boundary). Without numba: the plain function.
+    """
+    if not JIT_ENABLED:
+        return dispatcher
+    sig = tuple(dispatcher.typeof_pyval(a) for a in example_args)
+    if sig not in dispatcher.overloads:
+        dispatcher.compile(sig)   # from the cache when it is there
+    return dispatcher.overloads[sig].entry_point

@@ -30,6 +30,7 @@ from . import radau as RD
 from .cvt import design_belt_length, traction_peak_slip
 from .brake import brake_initial_state
 from .dcv import dcv_initial_state, dcv_mode_boundaries
+from .jit import bind
 from .params import load_groups, ParamGroup, param, register_group
 
 # Switching functions: 5 lockable elements, 8 boundaries per DCV, then the 2 tyre kinks.
@@ -161,6 +162,32 @@ class PlantModel:
         self.atol = self._atol(atol_scale)
         self.typical = self._atol(1.0)
         self.jac_pattern, self.jac_colors = self._jacobian_structure()
+        self._bind_kernels()
+
+    def _bind_kernels(self):
+        """The compiled entry points that advance() and outputs() call (jit.bind).
+
+        They skip numba's per-call typing of the parameter tuples: ~40 us a
+        call, ~0.6 ms a control interval at 10 state samples. They take exactly
+        the types bound here (contiguous float64 / int64 / bool arrays, floats);
+        advance(), resolve_modes() and outputs() convert their arguments first.
+        """
+        n = L.N_STATES
+        x = self.initial_state_raw()
+        u = np.zeros(L.N_INPUTS)
+        modes = np.zeros(L.N_MODES, dtype=np.int64)
+        g = np.empty(N_SWITCH)
+        self._k_switching = bind(PL.switching, x, u, modes, self.P, self.consts,
+                                 self.dcv_bounds, g)
+        self._k_dlam = bind(PL.derivatives_and_lambdas, x, u, modes, self.P, self.consts)
+        self._k_outputs = bind(PL.outputs, x, u, modes, self.P, self.consts)
+        self._k_project = bind(PL.project_valve_pressures, x, self.P)
+        self._k_integrate = bind(
+            RD.integrate, x, 0.0, 1.0, u, modes, self.P, self.consts, float(self.rtol),
+            self.atol, self.typical, self.jac_colors, self.jac_pattern, 1e-6,
+            np.ones(N_SWITCH, dtype=np.bool_), self.dcv_bounds, np.empty(0), np.empty((0, n)),
+            np.zeros(3, dtype=np.int64), np.empty((n, n)), np.zeros(1, dtype=np.int64),
+            np.zeros(n))
 
     def _jacobian_structure(self):
         """Sparsity pattern of the Jacobian and a colouring of its columns.
@@ -269,7 +296,7 @@ class PlantModel:
 
     def check_inputs(self, u):
         """Return u as a float array; raise InputError on NaN or out-of-range values."""
-        u = np.asarray(u, dtype=float)
+        u = np.ascontiguousarray(u, dtype=np.float64)
         if u.shape != (L.N_INPUTS,):
             raise InputError(f'expected {L.N_INPUTS} inputs ({", ".join(L.INPUT_NAMES)}), '
                              f'got shape {u.shape}')
@@ -284,8 +311,14 @@ class PlantModel:
     def switching_functions(self, x, u, modes):
         """Values of the switching functions (plant.switching)."""
         g = np.empty(N_SWITCH)
-        PL.switching(x, u, modes, self.P, self.consts, self.dcv_bounds, g)
+        self._k_switching(x, u, modes, self.P, self.consts, self.dcv_bounds, g)
         return g
+
+    def outputs(self, x, u, modes):
+        """Derived outputs (layout.OUTPUTS) of state ``x`` with inputs ``u`` and ``modes``."""
+        return self._k_outputs(np.ascontiguousarray(x, dtype=np.float64),
+                               np.ascontiguousarray(u, dtype=np.float64),
+                               np.ascontiguousarray(modes, dtype=np.int64), self.P, self.consts)
 
     def resolve_modes(self, state, u):
         """Make the modes consistent with the state: break away, or stick at zero slip.
@@ -293,10 +326,11 @@ class PlantModel:
         Returns True if any mode changed. Speeds of a newly stuck element are
         set equal to its partner's (they differ by less than LOCK_SPEED_TOL).
         """
-        x, modes = state.x, state.modes
+        state.x = x = np.ascontiguousarray(state.x, dtype=np.float64)
+        state.modes = modes = np.ascontiguousarray(state.modes, dtype=np.int64)
         changed_any = False
         for _ in range(4 * N_LOCKABLE):
-            _dx, lam = PL.derivatives_and_lambdas(x, u, modes, self.P, self.consts)
+            _dx, lam = self._k_dlam(x, u, modes, self.P, self.consts)
             changed = False
             # Break-away of stuck elements.
             for k, lam_i, cap_i in ((L.M_TCC, PL.LAM_TCC, PL.CAP_TCC),
@@ -328,7 +362,7 @@ class PlantModel:
                 trial[k] = 1
                 xt = x.copy()
                 xt[a] = target
-                _dx, lt = PL.derivatives_and_lambdas(xt, u, trial, self.P, self.consts)
+                _dx, lt = self._k_dlam(xt, u, trial, self.P, self.consts)
                 if cap_i < 0:
                     ok = lt[lam_i] >= 0.0
                 else:
@@ -380,7 +414,8 @@ class PlantModel:
         # the modes stay (a DCV boundary or a new input only makes it stale; the
         # integrator refreshes a stale one when Newton converges slowly); a mode
         # change alters the reduced system, so it is computed afresh.
-        jac = np.empty((L.N_STATES, L.N_STATES)) if st.jac is None else st.jac
+        jac = (np.empty((L.N_STATES, L.N_STATES)) if st.jac is None
+               else np.ascontiguousarray(st.jac, dtype=np.float64))
         jac_ok = np.zeros(1, dtype=np.int64)
         err_out = np.zeros(L.N_STATES)
         if st.jac is not None and np.array_equal(st.jac_modes, st.modes):
@@ -392,15 +427,15 @@ class PlantModel:
             armed = np.abs(g0) > 1e-12 * np.maximum(1.0, np.abs(g0))
             armed &= g0 != 0.0
             t_stop = t_end if armed.all() else min(t_end, st.t + REARM_WINDOW)
-            status, t_new, x_new, ev, h, ns = RD.integrate(
-                st.x, st.t, t_stop, u, st.modes, self.P, self.consts, self.rtol, self.atol,
-                self.typical, self.jac_colors, self.jac_pattern, h, armed, self.dcv_bounds,
+            status, t_new, x_new, ev, h, ns = self._k_integrate(
+                st.x, float(st.t), float(t_stop), u, st.modes, self.P, self.consts, self.rtol, self.atol,
+                self.typical, self.jac_colors, self.jac_pattern, float(h), armed, self.dcv_bounds,
                 sample_times[n_done:], samples[n_done:], stats, jac, jac_ok, err_out)
             jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))
                 xs = samples[n_done + j].copy()
-                PL.project_valve_pressures(xs, self.P)   # held states: publish their value
+                self._k_project(xs, self.P)   # held states: publish their value
                 info.samples_x.append(xs)
                 info.samples_modes.append(st.modes.copy())
             n_done += ns
@@ -422,7 +457,7 @@ class PlantModel:
                 jac_ok[0] = 0
         if abs(st.t - t_end) < 1e-9:
             st.t = t_end
-        PL.project_valve_pressures(st.x, self.P)
+        self._k_project(st.x, self.P)
         st.h = float(h)
         if jac_ok[0] == 1:
             st.jac, st.jac_modes = jac, st.modes.copy()

@@ -66,7 +66,6 @@ from std_msgs.msg import String
 
 from icepowertrain_ros.control.observation import ClutchState, GearMode
 from icepowertrain_ros.model import layout as L
-from icepowertrain_ros.model import plant as PL
 from icepowertrain_ros.model.params import load_groups, ParameterError
 from icepowertrain_ros.model.simulate import InputError, PlantModel, SolverError
 from icepowertrain_ros.nodes import common as C
@@ -494,8 +493,7 @@ class PlantNode(Node):
         return msg
 
     def _outputs(self, x, u, modes):
-        return PL.outputs(np.asarray(x), u, np.asarray(modes), self.model.P,
-                          self.model.consts)
+        return self.model.outputs(x, u, modes)
 
     def _publish_tick_start(self):
         """The state at t_k (outputs with the inputs held before) and /clock.

@@ -23,7 +23,6 @@ import time
 import numpy as np
 
 from icepowertrain_ros.model import layout as L
-from icepowertrain_ros.model import plant as PL
 from icepowertrain_ros.runner.observation import observation
 from icepowertrain_ros.runner.record import Event, RunRecord, describe_switch
 
@@ -80,7 +79,7 @@ class ClosedLoop:
     def outputs(self, state, u=None):
         """Derived outputs (layout.OUTPUTS) of ``state`` with inputs ``u`` (default: held)."""
         u = self.u_held if u is None else u
-        return PL.outputs(state.x, u, state.modes, self.model.P, self.model.consts)
+        return self.model.outputs(state.x, u, state.modes)
 
     def command(self, k, obs):
         """Steps 2-3: return ``(cmd, u)`` for tick ``k`` from an observation mapping."""
@@ -267,8 +266,7 @@ def run_offline(scenario='traffic', duration_s=None, model=None, controllers=Non
             else:
                 sx[-1], sm[-1] = new_state.x, new_state.modes
         st = [round(float(v), 9) for v in st]   # on the ns grid of the bag's stamps
-        sy = [PL.outputs(np.asarray(xs), u, np.asarray(ms), model.P, model.consts)
-              for xs, ms in zip(sx, sm)]
+        sy = [model.outputs(xs, u, ms) for xs, ms in zip(sx, sm)]
         if k == 0:
             st, sx, sy, sm = ([initial[0]] + st, [initial[1]] + sx, [initial[2]] + sy,
                               [initial[3]] + sm)
