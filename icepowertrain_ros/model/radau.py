@@ -54,7 +54,7 @@ EPS = 2.220446049250313e-16
 PREDICTOR_EVENT_STEP = 1e-7
 # Refresh the Jacobian after a step whose Newton iteration contracted slower than
 # this (Hairer's THET; 1e-3 by default, 0.1 advised when the Jacobian is expensive:
-# here it is 61 derivative evaluations and two LU factorisations).
+# here it is 23 derivative evaluations, one per colour, and two LU factorisations).
 JAC_REFRESH_RATE = 0.1
 
 # Return status of integrate().
@@ -62,17 +62,27 @@ ST_DONE, ST_EVENT, ST_FAILED_STEP, ST_FAILED_NAN = 0, 1, -1, -2
 
 
 @njit
-def lu_factor(a, piv):
-    """In-place LU with partial pivoting (real or complex); return False if singular."""
+def lu_factor(a, piv, cnt, cols):
+    """In-place LU with partial pivoting (real or complex); return False if singular.
+
+    The Newton matrices are sparse (~150 + ~300 non-zeros in L and U of
+    60 x 60 at a working point), so the elimination updates only the
+    non-zero columns of each pivot row, and the non-zero structure of the
+    factors is recorded for :func:`lu_solve`: ``cnt[i, 0]`` / ``cols[i, 0, :]``
+    the strictly lower part of row i, ``cnt[i, 1]`` / ``cols[i, 1, :]`` its
+    strictly upper part (ascending columns). Skipping exact zeros changes no
+    sum: the factors are those of the dense elimination.
+    """
     n = a.shape[0]
     for k in range(n):
         p = k
         best = abs(a[k, k])
         for i in range(k + 1, n):
-            v = abs(a[i, k])
-            if v > best:
-                best = v
-                p = i
+            if a[i, k] != 0.0:   # most are zeros; a complex abs is a hypot
+                v = abs(a[i, k])
+                if v > best:
+                    best = v
+                    p = i
         piv[k] = p
         if best == 0.0:
             return False
@@ -81,19 +91,34 @@ def lu_factor(a, piv):
                 tmp = a[k, j]
                 a[k, j] = a[p, j]
                 a[p, j] = tmp
+        # row k of U is final from here on (later swaps only involve rows below)
+        m = 0
+        for j in range(k + 1, n):
+            if a[k, j] != 0.0:
+                cols[k, 1, m] = j
+                m += 1
+        cnt[k, 1] = m
         inv = 1.0 / a[k, k]
         for i in range(k + 1, n):
-            a[i, k] *= inv
-            f = a[i, k]
-            if f != 0.0:
-                for j in range(k + 1, n):
+            if a[i, k] != 0.0:
+                a[i, k] *= inv
+                f = a[i, k]
+                for q in range(m):
+                    j = cols[k, 1, q]
                     a[i, j] -= f * a[k, j]
+    for i in range(n):   # L is final only once every row swap is done
+        m = 0
+        for j in range(i):
+            if a[i, j] != 0.0:
+                cols[i, 0, m] = j
+                m += 1
+        cnt[i, 0] = m
     return True
 
 
 @njit
-def lu_solve(a, piv, b):
-    """Solve in place with the factors of lu_factor."""
+def lu_solve(a, piv, cnt, cols, b):
+    """Solve in place with the factors (and their structure) of lu_factor."""
     n = a.shape[0]
     for k in range(n):
         p = piv[k]
@@ -103,12 +128,14 @@ def lu_solve(a, piv, b):
             b[p] = tmp
     for i in range(n):
         s = b[i]
-        for j in range(i):
+        for q in range(cnt[i, 0]):
+            j = cols[i, 0, q]
             s -= a[i, j] * b[j]
         b[i] = s
     for i in range(n - 1, -1, -1):
         s = b[i]
-        for j in range(i + 1, n):
+        for q in range(cnt[i, 1]):
+            j = cols[i, 1, q]
             s -= a[i, j] * b[j]
         b[i] = s / a[i, i]
 
@@ -227,6 +254,10 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
     lu_c = np.empty((n, n), dtype=np.complex128)
     piv_r = np.empty(n, dtype=np.int64)
     piv_c = np.empty(n, dtype=np.int64)
+    cnt_r = np.zeros((n, 2), dtype=np.int64)   # non-zero structure of the factors
+    cnt_c = np.zeros((n, 2), dtype=np.int64)
+    cols_r = np.empty((n, 2, n), dtype=np.int64)
+    cols_c = np.empty((n, 2, n), dtype=np.int64)
     lu_valid = False
     newton_tol = max(10.0 * EPS / rtol, min(0.03, math.sqrt(rtol)))
     h_abs = min(h_init, t1 - t0)
@@ -293,7 +324,8 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
                             lu_c[i, j] = -jac[i, j]
                         lu_r[i, i] += mr
                         lu_c[i, i] += mc
-                    ok = lu_factor(lu_r, piv_r) and lu_factor(lu_c, piv_c)
+                    ok = (lu_factor(lu_r, piv_r, cnt_r, cols_r)
+                          and lu_factor(lu_c, piv_c, cnt_c, cols_c))
                     lu_valid = True
                     if not ok:
                         break
@@ -326,8 +358,8 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
                                      TI[2, 0] * fz[0, i] + TI[2, 1] * fz[1, i]
                                      + TI[2, 2] * fz[2, i])
                         f_cplx[i] = fc - mc * complex(w[1, i], w[2, i])
-                    lu_solve(lu_r, piv_r, f_real)
-                    lu_solve(lu_c, piv_c, f_cplx)
+                    lu_solve(lu_r, piv_r, cnt_r, cols_r, f_real)
+                    lu_solve(lu_c, piv_c, cnt_c, cols_c, f_cplx)
                     s2 = 0.0
                     for i in range(n):
                         a0 = f_real[i] / scale[i]
@@ -396,7 +428,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
             for i in range(n):
                 err_v[i] = f[i] + (E0 * z[0, i] + E1 * z[1, i] + E2 * z[2, i]) / h
             e = err_v.copy()
-            lu_solve(lu_r, piv_r, e)
+            lu_solve(lu_r, piv_r, cnt_r, cols_r, e)
             for i in range(n):
                 scale[i] = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
             err = rms(e, scale)
@@ -408,7 +440,7 @@ def integrate(x0, t0, t1, u, modes, P, consts, rtol, atol, typical, colors, patt
                 f_e = _fun(y + e, u, modes, P, consts, nfev)
                 for i in range(n):
                     e[i] = f_e[i] + err_v[i] - f[i]
-                lu_solve(lu_r, piv_r, e)
+                lu_solve(lu_r, piv_r, cnt_r, cols_r, e)
                 err = rms(e, scale)
             if err > 1.0:
                 if err_old < 0.0 or h_abs_old < 0.0 or err == 0.0:
