@@ -61,6 +61,7 @@ from icepowertrain_msgs.msg import (ActuatorVoltages, ClutchCommand, DcvCommand,
 import numpy as np
 from rclpy.duration import Duration
 from rclpy.node import Node
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
@@ -269,6 +270,7 @@ class PlantNode(Node):
         self.status = 'starting'
         self.error = None
         self._tick_msg = None
+        self._tick_bytes = None   # the same, serialized once for its publishes
         self._tick_published_wall = None
         self._last_resend = None
         self._startup_wall = time.monotonic()
@@ -411,7 +413,7 @@ class PlantNode(Node):
         self.stats['resends'] += 1
         self._last_resend = time.monotonic()
         # re-sent on plant/tick_state only: plant/state (the log) never holds a sample twice
-        (self.pub_tick_state or self.pub_state).publish(self._tick_msg)
+        (self.pub_tick_state or self.pub_state).publish(self._tick_bytes)
         self._publish_clock(C.tick_time(self.k, self.dt))
 
     # ------------------------------------------------------- realtime
@@ -508,10 +510,15 @@ class PlantNode(Node):
             self.status = 'running'
         y = self._outputs(st.x, self.u_held, st.modes)
         self._tick_msg = self._state_msg(t, st.x, y, st.modes)
+        # serialized once: rclpy converts a message object anew for every publish
+        self._tick_bytes = serialize_message(self._tick_msg)
         if self.pub_tick_state is not None:
-            self.pub_tick_state.publish(self._tick_msg)
+            self.pub_tick_state.publish(self._tick_bytes)
         self._publish_clock(C.tick_time(self.k, self.dt))
-        self.pub_state.publish(self._tick_msg)
+        if self.pub_tick_state is None or self.pub_state.get_subscription_count():
+            # volatile: a reader matched later could not get it anyway (the start-up
+            # gate waits for the recorder); a graph without one saves ~0.13 ms a tick
+            self.pub_state.publish(self._tick_bytes)
         now = time.monotonic()
         self._tick_published_wall = now
         self._last_resend = now
