@@ -61,7 +61,6 @@ from icepowertrain_msgs.msg import (ActuatorVoltages, ClutchCommand, DcvCommand,
 import numpy as np
 from rclpy.duration import Duration
 from rclpy.node import Node
-from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
@@ -72,7 +71,8 @@ from icepowertrain_ros.model.simulate import InputError, PlantModel, SolverError
 from icepowertrain_ros.nodes import common as C
 from icepowertrain_ros.nodes import inputs as I
 from icepowertrain_ros.nodes.common import ParamSpec, StartupError
-from icepowertrain_ros.runner.observation import clutch_states, plant_state_fields, tick_of_time
+from icepowertrain_ros.io.plant_state_cdr import EncoderMismatch, PlantStateEncoder
+from icepowertrain_ros.runner.observation import clutch_states, tick_of_time
 from icepowertrain_ros.runner.offline import check_sample_dt
 from icepowertrain_ros.runner.record import describe_switch, Event
 
@@ -269,8 +269,11 @@ class PlantNode(Node):
         self.n_ticks = int(math.ceil(dur / self.dt - 1e-9)) if dur > 0 else None
         self.status = 'starting'
         self.error = None
-        self._tick_msg = None
-        self._tick_bytes = None   # the same, serialized once for its publishes
+        self._tick_bytes = None   # the tick-start PlantState, serialized (None: not yet)
+        try:   # every PlantState goes out as its CDR bytes (io/plant_state_cdr.py)
+            self.encoder = PlantStateEncoder(PlantState)
+        except EncoderMismatch as exc:
+            raise StartupError(f'{exc}; rebuild the messages (make setup)') from None
         self._tick_published_wall = None
         self._last_resend = None
         self._startup_wall = time.monotonic()
@@ -355,13 +358,13 @@ class PlantNode(Node):
         if self.exit_code is not None:
             return
         now = time.monotonic()
-        if self._tick_msg is None:
+        if self._tick_bytes is None:
             if self._gate(now):
                 self._publish_tick_start()
                 self._lockstep_try()
             return
         self._lockstep_try()
-        if self._tick_msg is None or self.exit_code is not None:
+        if self._tick_bytes is None or self.exit_code is not None:
             return
         waited = now - self._tick_published_wall
         limit = self.p['startup_timeout_s'] if self.k == 0 else self.p['lockstep.timeout_s']
@@ -374,7 +377,7 @@ class PlantNode(Node):
 
     def _lockstep_try(self):
         t0 = time.monotonic()
-        while (self.exit_code is None and self._tick_msg is not None
+        while (self.exit_code is None and self._tick_bytes is not None
                and not self._missing()):
             self._step(self._lockstep_inputs())
             if time.monotonic() - t0 > 0.05:   # let the executor run (Ctrl-C, timers)
@@ -424,7 +427,7 @@ class PlantNode(Node):
         if self._rt_w0 is None:
             # start: tick 0 waits (like lockstep) for the first commands, then the wall
             # clock runs
-            if self._tick_msg is None:
+            if self._tick_bytes is None:
                 if self._gate(now):
                     self._publish_tick_start()
                 return
@@ -488,11 +491,9 @@ class PlantNode(Node):
         msg.clock = C.stamp(t)
         self.pub_clock.publish(msg)
 
-    def _state_msg(self, t, x, y, modes):
-        msg = PlantState(**plant_state_fields(tick_of_time(t, self.dt), t, x, y,
-                                                      modes))
-        msg.header.stamp = C.stamp(t)
-        return msg
+    def _state_bytes(self, t, x, y, modes):
+        """The serialized PlantState of one state (stamped with its simulated time)."""
+        return self.encoder.encode(tick_of_time(t, self.dt), t, x, y, modes)
 
     def _outputs(self, x, u, modes):
         return self.model.outputs(x, u, modes)
@@ -506,12 +507,11 @@ class PlantNode(Node):
         """
         st = self.state
         t = round(float(st.t), 9)
-        if self._tick_msg is None and self.k == 0:
+        if self._tick_bytes is None and self.k == 0:
             self.status = 'running'
         y = self._outputs(st.x, self.u_held, st.modes)
-        self._tick_msg = self._state_msg(t, st.x, y, st.modes)
-        # serialized once: rclpy converts a message object anew for every publish
-        self._tick_bytes = serialize_message(self._tick_msg)
+        # serialized once, as bytes (rclpy would convert a message object per publish)
+        self._tick_bytes = self._state_bytes(t, st.x, y, st.modes)
         if self.pub_tick_state is not None:
             self.pub_tick_state.publish(self._tick_bytes)
         self._publish_clock(C.tick_time(self.k, self.dt))
@@ -599,7 +599,7 @@ class PlantNode(Node):
         st = [round(float(v), 9) for v in st]
         if self.pub_state.get_subscription_count():    # nobody listens: not even built
             for ts, xs, ms in zip(st[:-1], sx[:-1], sm[:-1]):
-                self.pub_state.publish(self._state_msg(ts, xs, self._outputs(xs, u, ms), ms))
+                self.pub_state.publish(self._state_bytes(ts, xs, self._outputs(xs, u, ms), ms))
         before = modes_k
         for te, switch, modes_after in info.events:
             ev = Event(float(te), switch, describe_switch(switch, before, modes_after))
