@@ -46,8 +46,7 @@ holds a sample twice. A controller started without the remap still works (it
 ignores the samples in between) but misses the re-sends. Both topics carry
 the plant's own CDR bytes (:mod:`icepowertrain_ros.io.plant_state_cdr`), and
 ``plant/state`` is not published (its samples not even built) while nobody
-subscribes (it is
-volatile, so a later subscriber could not have had those samples anyway).
+subscribes (it is volatile: a later subscriber could not have had them).
 
 QoS choices (:mod:`icepowertrain_ros.nodes.common` defines the profiles):
 
