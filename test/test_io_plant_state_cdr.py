@@ -1,6 +1,6 @@
 # Copyright 2026 The icepowertrain_ros authors
 # SPDX-License-Identifier: Apache-2.0
-"""The plant's direct PlantState CDR encoder reads back, through rclpy and rosbags, as the message."""
+"""The plant's PlantState CDR encoder: its bytes read back, via rclpy and rosbags, as the msg."""
 from icepowertrain_msgs import msg as msgs
 import numpy as np
 import pytest

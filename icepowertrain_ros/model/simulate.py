@@ -311,7 +311,10 @@ class PlantModel:
     def switching_functions(self, x, u, modes):
         """Values of the switching functions (plant.switching)."""
         g = np.empty(N_SWITCH)
-        self._k_switching(x, u, modes, self.P, self.consts, self.dcv_bounds, g)
+        self._k_switching(np.ascontiguousarray(x, dtype=np.float64),
+                          np.ascontiguousarray(u, dtype=np.float64),
+                          np.ascontiguousarray(modes, dtype=np.int64), self.P, self.consts,
+                          self.dcv_bounds, g)
         return g
 
     def outputs(self, x, u, modes):
@@ -428,9 +431,9 @@ class PlantModel:
             armed &= g0 != 0.0
             t_stop = t_end if armed.all() else min(t_end, st.t + REARM_WINDOW)
             status, t_new, x_new, ev, h, ns = self._k_integrate(
-                st.x, float(st.t), float(t_stop), u, st.modes, self.P, self.consts, self.rtol, self.atol,
-                self.typical, self.jac_colors, self.jac_pattern, float(h), armed, self.dcv_bounds,
-                sample_times[n_done:], samples[n_done:], stats, jac, jac_ok, err_out)
+                st.x, float(st.t), float(t_stop), u, st.modes, self.P, self.consts,
+                float(self.rtol), self.atol, self.typical, self.jac_colors, self.jac_pattern,
+                float(h), armed, self.dcv_bounds, sample_times[n_done:], samples[n_done:], stats, jac, jac_ok, err_out)
             jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))

@@ -65,13 +65,13 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
 from icepowertrain_ros.control.observation import ClutchState, GearMode
+from icepowertrain_ros.io.plant_state_cdr import EncoderMismatch, PlantStateEncoder
 from icepowertrain_ros.model import layout as L
 from icepowertrain_ros.model.params import load_groups, ParameterError
 from icepowertrain_ros.model.simulate import InputError, PlantModel, SolverError
 from icepowertrain_ros.nodes import common as C
 from icepowertrain_ros.nodes import inputs as I
 from icepowertrain_ros.nodes.common import ParamSpec, StartupError
-from icepowertrain_ros.io.plant_state_cdr import EncoderMismatch, PlantStateEncoder
 from icepowertrain_ros.runner.observation import clutch_states, tick_of_time
 from icepowertrain_ros.runner.offline import check_sample_dt
 from icepowertrain_ros.runner.record import describe_switch, Event
