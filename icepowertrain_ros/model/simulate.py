@@ -50,6 +50,16 @@ REARM_WINDOW = 1e-3       # [s] a switching function found at zero is ignored th
 MAX_EVENTS_PER_INTERVAL = 500
 
 
+def _f64(a):
+    """``a`` as the contiguous float64 array the bound kernels read (no copy if it is one)."""
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _i64(a):
+    """``a`` as the contiguous int64 array the bound kernels read (no copy if it is one)."""
+    return np.ascontiguousarray(a, dtype=np.int64)
+
+
 class SolverError(RuntimeError):
     """The integration failed; says which subsystem's states went bad and when."""
 
@@ -170,7 +180,8 @@ class PlantModel:
         They skip numba's per-call typing of the parameter tuples: ~40 us a
         call, ~0.6 ms a control interval at 10 state samples. They take exactly
         the types bound here (contiguous float64 / int64 / bool arrays, floats);
-        advance(), resolve_modes() and outputs() convert their arguments first.
+        advance(), resolve_modes(), switching_functions() and outputs() convert
+        their arguments first (_f64, _i64).
         """
         n = L.N_STATES
         x = self.initial_state_raw()
@@ -296,7 +307,7 @@ class PlantModel:
 
     def check_inputs(self, u):
         """Return u as a float array; raise InputError on NaN or out-of-range values."""
-        u = np.ascontiguousarray(u, dtype=np.float64)
+        u = _f64(u)
         if u.shape != (L.N_INPUTS,):
             raise InputError(f'expected {L.N_INPUTS} inputs ({", ".join(L.INPUT_NAMES)}), '
                              f'got shape {u.shape}')
@@ -311,17 +322,12 @@ class PlantModel:
     def switching_functions(self, x, u, modes):
         """Values of the switching functions (plant.switching)."""
         g = np.empty(N_SWITCH)
-        self._k_switching(np.ascontiguousarray(x, dtype=np.float64),
-                          np.ascontiguousarray(u, dtype=np.float64),
-                          np.ascontiguousarray(modes, dtype=np.int64), self.P, self.consts,
-                          self.dcv_bounds, g)
+        self._k_switching(_f64(x), _f64(u), _i64(modes), self.P, self.consts, self.dcv_bounds, g)
         return g
 
     def outputs(self, x, u, modes):
         """Derived outputs (layout.OUTPUTS) of state ``x`` with inputs ``u`` and ``modes``."""
-        return self._k_outputs(np.ascontiguousarray(x, dtype=np.float64),
-                               np.ascontiguousarray(u, dtype=np.float64),
-                               np.ascontiguousarray(modes, dtype=np.int64), self.P, self.consts)
+        return self._k_outputs(_f64(x), _f64(u), _i64(modes), self.P, self.consts)
 
     def resolve_modes(self, state, u):
         """Make the modes consistent with the state: break away, or stick at zero slip.
@@ -329,8 +335,8 @@ class PlantModel:
         Returns True if any mode changed. Speeds of a newly stuck element are
         set equal to its partner's (they differ by less than LOCK_SPEED_TOL).
         """
-        state.x = x = np.ascontiguousarray(state.x, dtype=np.float64)
-        state.modes = modes = np.ascontiguousarray(state.modes, dtype=np.int64)
+        state.x = x = _f64(state.x)
+        state.modes = modes = _i64(state.modes)
         changed_any = False
         for _ in range(4 * N_LOCKABLE):
             _dx, lam = self._k_dlam(x, u, modes, self.P, self.consts)
@@ -417,14 +423,15 @@ class PlantModel:
         # the modes stay (a DCV boundary or a new input only makes it stale; the
         # integrator refreshes a stale one when Newton converges slowly); a mode
         # change alters the reduced system, so it is computed afresh.
-        jac = (np.empty((L.N_STATES, L.N_STATES)) if st.jac is None
-               else np.ascontiguousarray(st.jac, dtype=np.float64))
+        jac = np.empty((L.N_STATES, L.N_STATES)) if st.jac is None else _f64(st.jac)
         jac_ok = np.zeros(1, dtype=np.int64)
         err_out = np.zeros(L.N_STATES)
         if st.jac is not None and np.array_equal(st.jac_modes, st.modes):
             jac_ok[0] = 1
+        g0 = np.empty(N_SWITCH)
         while st.t < t_end - 1e-12:
-            g0 = self.switching_functions(st.x, u, st.modes)
+            # st.x, u, st.modes are the kernels' types here (resolve_modes, check_inputs)
+            self._k_switching(st.x, u, st.modes, self.P, self.consts, self.dcv_bounds, g0)
             # A function sitting at zero (a switch just handled) is not armed until it
             # has moved away; cap the segment so that it is re-armed soon.
             armed = np.abs(g0) > 1e-12 * np.maximum(1.0, np.abs(g0))
@@ -433,7 +440,8 @@ class PlantModel:
             status, t_new, x_new, ev, h, ns = self._k_integrate(
                 st.x, float(st.t), float(t_stop), u, st.modes, self.P, self.consts,
                 float(self.rtol), self.atol, self.typical, self.jac_colors, self.jac_pattern,
-                float(h), armed, self.dcv_bounds, sample_times[n_done:], samples[n_done:], stats, jac, jac_ok, err_out)
+                float(h), armed, self.dcv_bounds, sample_times[n_done:], samples[n_done:],
+                stats, jac, jac_ok, err_out)
             jac_modes = st.modes.copy()
             for j in range(ns):
                 info.samples_t.append(float(sample_times[n_done + j]))

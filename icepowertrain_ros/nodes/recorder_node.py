@@ -186,7 +186,8 @@ class RecorderNode(Node):
                              f'{compression!r}')
         self.executor_kind = str(get('executor').value).strip().lower()
         if self.executor_kind not in EXECUTORS:
-            raise ValueError(f"recorder: executor must be 'events' or 'single', got "
+            raise ValueError(f'recorder: executor must be '
+                             f'{" or ".join(repr(e) for e in EXECUTORS)}, got '
                              f'{self.executor_kind!r}')
         self.use_sim_time = bool(get('use_sim_time').value)
         out = str(get('output_path').value)
